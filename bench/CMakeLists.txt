@@ -1,0 +1,4 @@
+find_package(benchmark REQUIRED)
+add_executable(bench_lattice lattice_gbench.cpp)
+target_link_libraries(bench_lattice PRIVATE rbcx_perf benchmark::benchmark)
+rbcx_target_defaults(bench_lattice)

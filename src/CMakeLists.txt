@@ -1,0 +1,39 @@
+# Targets by concern; links point one way: app -> bench/... -> lattice. The solver libraries
+# link no GL, UI or file code.
+# The sweep kernel is built twice, for AVX2 and AVX-512, and picked at run time.
+foreach(isa avx2 avx512)
+  add_library(rbcx_sweep_${isa} OBJECT lattice/sweep_kernel.cpp)
+  target_include_directories(rbcx_sweep_${isa} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(rbcx_sweep_${isa} PRIVATE OpenMP::OpenMP_CXX)
+  target_compile_definitions(rbcx_sweep_${isa} PRIVATE RBCX_SWEEP_NS=sweep_${isa})
+  rbcx_target_defaults(rbcx_sweep_${isa})
+endforeach()
+target_compile_options(rbcx_sweep_avx2 PRIVATE -march=x86-64-v3)
+target_compile_options(rbcx_sweep_avx512 PRIVATE -march=x86-64-v4 -mprefer-vector-width=512
+                       --param=vect-partial-vector-usage=2)
+target_compile_definitions(rbcx_sweep_avx512 PRIVATE RBCX_MASKED_TAIL)
+
+add_library(rbcx_lattice STATIC
+  lattice/params.cpp
+  lattice/lattice.cpp
+  lattice/sweep_dispatch.cpp
+  $<TARGET_OBJECTS:rbcx_sweep_avx2>
+  $<TARGET_OBJECTS:rbcx_sweep_avx512>)
+target_include_directories(rbcx_lattice PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rbcx_lattice PUBLIC OpenMP::OpenMP_CXX)
+rbcx_target_defaults(rbcx_lattice)
+
+# Measurements shared by `rbcx bench` and the Google Benchmark targets.
+add_library(rbcx_perf STATIC
+  bench/stream.cpp
+  bench/lattice_bench.cpp)
+target_include_directories(rbcx_perf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rbcx_perf PUBLIC rbcx_lattice)
+rbcx_target_defaults(rbcx_perf)
+
+add_executable(rbcx
+  app/main.cpp
+  app/cmd_bench.cpp)
+target_compile_definitions(rbcx PRIVATE RBCX_VERSION="${PROJECT_VERSION}")
+target_link_libraries(rbcx PRIVATE rbcx_perf)
+rbcx_target_defaults(rbcx)

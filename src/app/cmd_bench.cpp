@@ -1,0 +1,140 @@
+// `rbcx bench ...`: speed measurements that report a ratio to a physical limit.
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/commands.hpp"
+#include "bench/lattice_bench.hpp"
+#include "bench/stream.hpp"
+
+namespace rbcx::app {
+
+namespace {
+
+const char* lattice_usage =
+    "usage: rbcx bench lattice [--sizes 64,128] [--threads 1,2] [--precision double,float]\n"
+    "                          [--seconds S] [--no-force] [--json]\n"
+    "Measures the STREAM triad bandwidth first, then the D3Q19 step (TRT, Guo force field,\n"
+    "moving walls) in million lattice updates per second (MLUPS) and as a fraction of the\n"
+    "triad bandwidth, counting 19 loads + 19 stores per cell (304 B double, 152 B float).\n";
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string item; std::getline(ss, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+std::vector<int> int_list(const char* flag, const std::string& s, int lo, int hi) {
+  std::vector<int> v;
+  for (const std::string& item : split(s)) {
+    char* end = nullptr;
+    const long x = std::strtol(item.c_str(), &end, 10);
+    if (*end != '\0' || x < lo || x > hi)
+      throw UsageError{"bench", std::string(flag) + " takes integers in [" + std::to_string(lo) + ", " +
+                                    std::to_string(hi) + "], got '" + item + "'"};
+    v.push_back(static_cast<int>(x));
+  }
+  if (v.empty()) throw UsageError{"bench", std::string(flag) + " needs at least one value"};
+  return v;
+}
+
+int bench_lattice_cmd(int argc, char** argv) {
+  std::vector<int> sizes{64, 128}, threads{1, 2};
+  std::vector<std::string> precisions{"double", "float"};
+  double seconds = 1.0;
+  bool json = false, force = true;
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    auto value = [&]() -> std::string {
+      if (a + 1 >= argc) throw UsageError{"bench", arg + " needs a value"};
+      return argv[++a];
+    };
+    if (arg == "--help" || arg == "-h") {
+      std::fputs(lattice_usage, stdout);
+      return 0;
+    } else if (arg == "--json") {
+      json = true;
+    } else if (arg == "--no-force") {
+      force = false;
+    } else if (arg == "--sizes") {
+      sizes = int_list("--sizes", value(), 4, 512);
+    } else if (arg == "--threads") {
+      threads = int_list("--threads", value(), 1, 256);
+    } else if (arg == "--precision") {
+      precisions = split(value());
+      for (const std::string& p : precisions)
+        if (p != "double" && p != "float")
+          throw UsageError{"bench", "--precision takes double and/or float, got '" + p + "'"};
+      if (precisions.empty()) throw UsageError{"bench", "--precision needs a value"};
+    } else if (arg == "--seconds") {
+      const std::string v = value();
+      char* end = nullptr;
+      seconds = std::strtod(v.c_str(), &end);
+      if (*end != '\0' || !(seconds > 0.0) || seconds > 600.0)
+        throw UsageError{"bench", "--seconds takes a number in (0, 600], got '" + v + "'"};
+    } else {
+      throw UsageError{"bench", "unknown option '" + arg + "' for `bench lattice`"};
+    }
+  }
+
+  std::map<int, double> stream;
+  for (int t : threads) {
+    stream[t] = perf::stream_triad(t).bytes_per_second;
+    if (!json) std::printf("STREAM triad, %d thread%s: %.2f GB/s\n", t, t > 1 ? "s" : "", stream[t] * 1e-9);
+  }
+  if (!json)
+    std::printf("\n%6s %7s %9s %9s %10s %10s %9s\n", "size", "threads", "precision", "MLUPS", "B/update",
+                "GB/s", "roofline");
+  std::vector<perf::LatticeBenchResult> results;
+  for (int s : sizes)
+    for (const std::string& prec : precisions)
+      for (int t : threads) {
+        perf::LatticeBenchConfig cfg;
+        cfg.size = s;
+        cfg.threads = t;
+        cfg.precision = prec;
+        cfg.force_field = force;
+        cfg.seconds = seconds;
+        const perf::LatticeBenchResult r = perf::bench_lattice(cfg, stream[t]);
+        results.push_back(r);
+        if (!json)
+          std::printf("%5d^3 %7d %9s %9.1f %10.0f %10.2f %8.1f%%\n", s, t, prec.c_str(), r.mlups,
+                      r.bytes_per_update, r.bandwidth * 1e-9, 100.0 * r.roofline_fraction);
+        std::fflush(stdout);
+      }
+  if (json) {
+    std::printf("[\n");
+    for (std::size_t k = 0; k < results.size(); ++k) {
+      const auto& r = results[k];
+      std::printf(
+          "  {\"size\": %d, \"threads\": %d, \"precision\": \"%s\", \"force_field\": %s, \"steps\": %ld, "
+          "\"seconds\": %.6f, \"mlups\": %.3f, \"bytes_per_update\": %.0f, \"roofline_bytes\": %.0f, "
+          "\"bandwidth_gbs\": %.4f, \"stream_triad_gbs\": %.4f, \"roofline_fraction\": %.4f}%s\n",
+          r.config.size, r.config.threads, r.config.precision.c_str(), r.config.force_field ? "true" : "false",
+          r.steps, r.seconds, r.mlups, r.bytes_per_update, r.roofline_bytes, r.bandwidth * 1e-9,
+          r.stream_bandwidth * 1e-9, r.roofline_fraction, k + 1 < results.size() ? "," : "");
+    }
+    std::printf("]\n");
+  }
+  return 0;
+}
+
+}  // namespace
+
+int cmd_bench(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    std::fputs("usage: rbcx bench <what> [options]\n  lattice   the D3Q19 step against the memory roofline\n",
+               argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  if (!std::strcmp(argv[1], "lattice")) return bench_lattice_cmd(argc - 1, argv + 1);
+  throw UsageError{"bench", std::string("unknown benchmark '") + argv[1] + "'; available: lattice"};
+}
+
+}  // namespace rbcx::app

@@ -1,0 +1,16 @@
+#pragma once
+#include <string>
+// The subcommands of `rbcx`, one function each; main() only dispatches.
+
+namespace rbcx::app {
+
+// Each returns the process exit code; argv[0] is the subcommand's name.
+int cmd_bench(int argc, char** argv);
+
+// Thrown for bad command-line input; main() prints it with the usage hint and exits 2.
+struct UsageError {
+  const char* command;
+  std::string message;
+};
+
+}  // namespace rbcx::app

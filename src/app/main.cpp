@@ -1,0 +1,59 @@
+// rbcx: a red blood cell in simple shear flow. This file only dispatches subcommands.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+
+#include "app/commands.hpp"
+
+namespace {
+
+struct Command {
+  const char* name;
+  const char* summary;
+  int (*run)(int, char**);
+};
+
+// The one list of subcommands: --help, dispatch and error messages all read it.
+constexpr Command commands[] = {
+    {"bench", "measure speed: `rbcx bench lattice` (MLUPS and memory roofline)", rbcx::app::cmd_bench},
+};
+
+void print_help() {
+  std::printf(
+      "rbcx %s: one red blood cell in simple shear flow (IB-LBM + FEM)\n\n"
+      "usage: rbcx <command> [options]    (rbcx <command> --help for its options)\n\ncommands:\n",
+      RBCX_VERSION);
+  for (const Command& c : commands) std::printf("  %-8s %s\n", c.name, c.summary);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") ||
+      !std::strcmp(argv[1], "help")) {
+    print_help();
+    return 0;
+  }
+  if (!std::strcmp(argv[1], "--version")) {
+    std::printf("rbcx %s\n", RBCX_VERSION);
+    return 0;
+  }
+  for (const Command& c : commands) {
+    if (std::strcmp(argv[1], c.name) != 0) continue;
+    try {
+      return c.run(argc - 1, argv + 1);
+    } catch (const rbcx::app::UsageError& e) {
+      std::fprintf(stderr, "rbcx %s: %s\n(see `rbcx %s --help`)\n", e.command, e.message.c_str(), e.command);
+      return 2;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "rbcx %s: error: %s\n", c.name, e.what());
+      return 1;
+    }
+  }
+  std::string names;
+  for (const Command& c : commands) names += std::string(names.empty() ? "" : ", ") + c.name;
+  std::fprintf(stderr, "rbcx: unknown command '%s'; commands are: %s (see `rbcx --help`)\n", argv[1],
+               names.c_str());
+  return 2;
+}

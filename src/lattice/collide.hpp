@@ -1,0 +1,133 @@
+#pragma once
+// One cell's collision, written once for BGK and TRT and both force schemes.
+//
+// Populations are stored shifted, h_i = f_i - w_i (rho0 = 1), so single precision keeps its
+// digits for the small deviations that carry the flow. The cell is relaxed pair by pair
+// (i, opposite i): the even part h+ with omega+ = 1/tau, the odd part h- with omega-; BGK is the
+// special case omega- = omega+ (then the update equals seed eq. 1 term by term).
+//
+// Equilibrium, seed eq. 3 with c = 1, split into even and odd parts:
+//   heq+_i = w_i [ (rho - 1) + rho (9/2 (c_i.u)^2 - 3/2 u.u) ],   heq-_i = 3 w_i rho c_i.u
+// Guo forcing (Guo, Zheng & Shi 2002), S_i = w_i [ 3 (c_i - u).F + 9 (c_i.u)(c_i.F) ], added as
+// (1 - omega+/2) S+ + (1 - omega-/2) S-, with u = (sum c h + F/2) / rho in heq and S.
+// Luo forcing (seed section 2.1): S_i = 3 w_i c_i.F (odd only), u = sum c h / rho.
+#include <utility>
+
+#include "lattice/d3q19.hpp"
+#include "lattice/params.hpp"
+
+namespace rbcx::lattice {
+
+template <class T>
+struct Rates {
+  T omega_plus;   // 1 / tau
+  T omega_minus;  // 1 / tau-  (= omega_plus for BGK)
+  T src_plus;     // Guo: 1 - omega+/2; Luo: 0 (no even source)
+  T src_minus;    // Guo: 1 - omega-/2; Luo: 1
+};
+
+template <class T>
+Rates<T> make_rates(const Params& p) {
+  const double op = 1.0 / p.tau, om = 1.0 / tau_minus(p);
+  const bool guo = p.forcing == Forcing::guo;
+  return {T(op), T(om), T(guo ? 1.0 - 0.5 * op : 0.0), T(guo ? 1.0 - 0.5 * om : 1.0)};
+}
+
+namespace detail {
+// +v or -v for a lattice velocity component of +1 / -1.
+template <int A, class T>
+[[gnu::always_inline]] inline T signed_term(T v) {
+  if constexpr (A > 0) return v;
+  else return -v;
+}
+
+// c_I . (x, y, z) with the zero components left out: x * 0 cannot be folded away in IEEE
+// arithmetic, so spelling out the non-zero terms saves a third of the collision's flops.
+template <int I, class T>
+[[gnu::always_inline]] inline T cdot(T x, T y, T z) {
+  constexpr int a = d3q19::c[I][0], b = d3q19::c[I][1], d = d3q19::c[I][2];
+  if constexpr (a != 0 && b != 0) return signed_term<a>(x) + signed_term<b>(y);
+  else if constexpr (a != 0 && d != 0) return signed_term<a>(x) + signed_term<d>(z);
+  else if constexpr (b != 0 && d != 0) return signed_term<b>(y) + signed_term<d>(z);
+  else if constexpr (a != 0) return signed_term<a>(x);
+  else if constexpr (b != 0) return signed_term<b>(y);
+  else return signed_term<d>(z);
+}
+
+// Adds c_I,axis * v to acc when that component is non-zero.
+template <int I, int Axis, class T>
+[[gnu::always_inline]] inline void add_component(T& acc, T v) {
+  constexpr int a = d3q19::c[I][Axis];
+  if constexpr (a > 0) acc += v;
+  else if constexpr (a < 0) acc -= v;
+}
+
+// Relaxation of the pair (I, I+1) = (2K+1, 2K+2).
+template <int K, class T, Forcing Fm, bool HasForce>
+[[gnu::always_inline]] inline void relax_pair(T* h, T drho, T rho, T ux, T uy, T uz, T usq, T fx, T fy, T fz,
+                                              T uF, const Rates<T>& r) {
+  constexpr int i = 2 * K + 1, j = i + 1;
+  const T wi = T(d3q19::w[i]);
+  const T cu = cdot<i>(ux, uy, uz);
+  const T eq_even = wi * (drho + rho * (T(4.5) * cu * cu - usq));
+  const T eq_odd = T(3) * wi * rho * cu;
+  const T hp = T(0.5) * (h[i] + h[j]);
+  const T hm = T(0.5) * (h[i] - h[j]);
+  T dp = -r.omega_plus * (hp - eq_even);
+  T dm = -r.omega_minus * (hm - eq_odd);
+  if constexpr (HasForce) {
+    const T cF = cdot<i>(fx, fy, fz);
+    if constexpr (Fm == Forcing::guo) dp += r.src_plus * wi * (T(9) * cu * cF - T(3) * uF);
+    dm += r.src_minus * T(3) * wi * cF;
+  }
+  h[i] += dp + dm;
+  h[j] += dp - dm;
+}
+
+template <class T, Forcing Fm, bool HasForce, int... K>
+[[gnu::always_inline]] inline void collide_impl(T* h, T fx, T fy, T fz, const Rates<T>& r,
+                                                std::integer_sequence<int, K...>) {
+  // Moments from pair sums and differences: c_j = -c_i within a pair.
+  T drho = h[0];
+  T jx = T(0), jy = T(0), jz = T(0);
+  (
+      [&] {
+        constexpr int i = 2 * K + 1;
+        drho += h[i] + h[i + 1];
+        const T m = h[i] - h[i + 1];
+        add_component<i, 0>(jx, m);
+        add_component<i, 1>(jy, m);
+        add_component<i, 2>(jz, m);
+      }(),
+      ...);
+  const T rho = T(1) + drho;
+  const T inv_rho = T(1) / rho;
+  T ux = jx * inv_rho, uy = jy * inv_rho, uz = jz * inv_rho;
+  if constexpr (HasForce && Fm == Forcing::guo) {
+    ux += T(0.5) * fx * inv_rho;
+    uy += T(0.5) * fy * inv_rho;
+    uz += T(0.5) * fz * inv_rho;
+  }
+  const T usq = T(1.5) * (ux * ux + uy * uy + uz * uz);
+  T uF = T(0);
+  if constexpr (HasForce) uF = ux * fx + uy * fy + uz * fz;
+
+  // Rest population: even only.
+  {
+    const T heq = T(d3q19::w[0]) * (drho - rho * usq);
+    T d = -r.omega_plus * (h[0] - heq);
+    if constexpr (HasForce && Fm == Forcing::guo) d -= r.src_plus * T(3.0 * d3q19::w[0]) * uF;
+    h[0] += d;
+  }
+  (relax_pair<K, T, Fm, HasForce>(h, drho, rho, ux, uy, uz, usq, fx, fy, fz, uF, r), ...);
+}
+}  // namespace detail
+
+// Relaxes the 19 shifted populations of one cell in place; (fx, fy, fz) is the body-force
+// density at the cell (ignored unless HasForce).
+template <class T, Forcing Fm, bool HasForce>
+[[gnu::always_inline]] inline void collide(T* h, T fx, T fy, T fz, const Rates<T>& r) {
+  detail::collide_impl<T, Fm, HasForce>(h, fx, fy, fz, r, std::make_integer_sequence<int, 9>{});
+}
+
+}  // namespace rbcx::lattice

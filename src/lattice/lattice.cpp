@@ -1,0 +1,212 @@
+#include "lattice/lattice.hpp"
+
+#include <omp.h>
+#include <sys/mman.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <new>
+#include <stdexcept>
+
+#include "lattice/collide.hpp"
+#include "lattice/sweep.hpp"
+
+namespace rbcx::lattice {
+
+using namespace d3q19;
+
+namespace {
+inline int wrap(int a, int n) { return a < 0 ? a + n : (a >= n ? a - n : a); }
+}  // namespace
+
+template <class T>
+void Lattice<T>::Free::operator()(T* p) const {
+  std::free(p);
+}
+
+// 2 MiB-aligned and marked for transparent huge pages: a step walks 19 + 3 streams at once,
+// and with 4 KiB pages the TLB misses of so many streams cost a good part of the bandwidth.
+template <class T>
+typename Lattice<T>::Buffer Lattice<T>::allocate(std::size_t count) {
+  constexpr std::size_t huge = std::size_t(2) << 20;
+  const std::size_t bytes = (count * sizeof(T) + huge - 1) / huge * huge;
+  void* p = std::aligned_alloc(huge, bytes);
+  if (!p) throw std::bad_alloc();
+  madvise(p, bytes, MADV_HUGEPAGE);  // advice only: without THP the buffer still works
+  return Buffer(static_cast<T*>(p));
+}
+
+template <class T>
+Lattice<T>::Lattice(const Params& p) : p_(p) {
+  validate(p_);
+  n_ = static_cast<std::size_t>(p_.nx) * p_.ny * p_.nz;
+  // Direction arrays start 192 bytes apart modulo 4 KiB, so the 38 streams of a step do not
+  // fall into the same cache sets.
+  const std::size_t page = 4096 / sizeof(T);
+  stride_ = (n_ + page - 1) / page * page + 192 / sizeof(T);
+  threads_ = p_.threads > 0 ? p_.threads : omp_get_max_threads();
+  f_ = allocate(Q * stride_);
+  if (p_.force_field) {
+    force_ = allocate(3 * stride_);
+    clear_force();
+  }
+  init_rest();
+}
+
+template <class T>
+void Lattice<T>::init_rest() {
+  steps_ = 0;
+  // First touch in the same static schedule as the step, so pages sit near their thread.
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (int i = 0; i < Q; ++i) std::memset(pop(i), 0, stride_ * sizeof(T));
+}
+
+template <class T>
+void Lattice<T>::init_shear() {
+  const double g = shear_rate();
+  const double tau = p_.tau;
+  steps_ = 0;
+  for (int z = 0; z < p_.nz; ++z)
+    for (int y = 0; y < p_.ny; ++y) {
+      const double ux = g * y_centred(y);
+      for (int x = 0; x < p_.nx; ++x) {
+        double f[Q];
+        for (int i = 0; i < Q; ++i) {
+          const double cu = c[i][0] * ux;
+          f[i] = w[i] * (1.0 + 3.0 * cu + 4.5 * cu * cu - 1.5 * ux * ux) -
+                 3.0 * tau * w[i] * c[i][0] * c[i][1] * g;
+        }
+        set_cell(index(x, y, z), f);
+      }
+    }
+}
+
+template <class T>
+void Lattice<T>::set_cell(std::size_t idx, const double f[Q]) {
+  for (int i = 0; i < Q; ++i) pop(i)[idx] = T(f[i] - w[i]);
+}
+
+template <class T>
+T* Lattice<T>::force(int component) {
+  if (!force_) throw std::logic_error("lattice: force field requested but Params::force_field is off");
+  return force_.get() + static_cast<std::size_t>(component) * stride_;
+}
+
+template <class T>
+const T* Lattice<T>::force(int component) const {
+  return const_cast<Lattice*>(this)->force(component);
+}
+
+template <class T>
+void Lattice<T>::set_uniform_force(double fx, double fy, double fz) {
+  const double v[3] = {fx, fy, fz};
+  for (int a = 0; a < 3; ++a) {
+    T* F = force(a);
+    for (std::size_t k = 0; k < n_; ++k) F[k] = T(v[a]);
+  }
+}
+
+template <class T>
+void Lattice<T>::clear_force() {
+  std::memset(force_.get(), 0, 3 * stride_ * sizeof(T));
+}
+
+template <class T>
+void Lattice<T>::shifted_populations(int x, int y, int z, double h[Q]) const {
+  const std::size_t idx = index(x, y, z);
+  if (steps_ % 2 == 0) {
+    for (int i = 0; i < Q; ++i) h[i] = pop(i)[idx];
+    return;
+  }
+  // After an even step the value that will arrive along c_i sits in the opposite slot of the
+  // upwind cell, or, off a wall, in this cell's own slot i (bounced, plus Ladd's term).
+  for (int i = 0; i < Q; ++i) {
+    const int ys = y - c[i][1];
+    if (p_.walls && (ys < 0 || ys >= p_.ny)) {
+      const double uw = ys < 0 ? -p_.wall_speed : p_.wall_speed;
+      h[i] = pop(i)[idx] + 6.0 * w[i] * c[i][0] * uw;
+    } else {
+      const std::size_t s = index(wrap(x - c[i][0], p_.nx), wrap(ys, p_.ny), wrap(z - c[i][2], p_.nz));
+      h[i] = pop(opposite(i))[s];
+    }
+  }
+}
+
+template <class T>
+void Lattice<T>::populations(int x, int y, int z, double f[Q]) const {
+  shifted_populations(x, y, z, f);
+  for (int i = 0; i < Q; ++i) f[i] += w[i];
+}
+
+// Moments from the shifted populations: sum_i w_i = 1 and sum_i w_i c_i = 0 exactly, so
+// rho = 1 + sum h and j = sum c h, without the roundoff of the O(1) weights.
+template <class T>
+Macro Lattice<T>::macro(int x, int y, int z) const {
+  double h[Q];
+  shifted_populations(x, y, z, h);
+  Macro m{1.0, {0.0, 0.0, 0.0}};
+  double drho = 0.0;
+  for (int i = 0; i < Q; ++i) {
+    drho += h[i];
+    for (int a = 0; a < 3; ++a) m.u[a] += c[i][a] * h[i];
+  }
+  m.rho = 1.0 + drho;
+  if (force_ && p_.forcing == Forcing::guo) {
+    const std::size_t idx = index(x, y, z);
+    for (int a = 0; a < 3; ++a) m.u[a] += 0.5 * force(a)[idx];
+  }
+  for (int a = 0; a < 3; ++a) m.u[a] /= m.rho;
+  return m;
+}
+
+template <class T>
+double Lattice<T>::mass() const {
+  double dm = 0.0;
+  double h[Q];
+  for (int z = 0; z < p_.nz; ++z)
+    for (int y = 0; y < p_.ny; ++y)
+      for (int x = 0; x < p_.nx; ++x) {
+        shifted_populations(x, y, z, h);
+        for (int i = 0; i < Q; ++i) dm += h[i];
+      }
+  return static_cast<double>(n_) + dm;
+}
+
+template <class T>
+std::array<double, 3> Lattice<T>::momentum() const {
+  std::array<double, 3> j{0.0, 0.0, 0.0};
+  double h[Q];
+  for (int z = 0; z < p_.nz; ++z)
+    for (int y = 0; y < p_.ny; ++y)
+      for (int x = 0; x < p_.nx; ++x) {
+        shifted_populations(x, y, z, h);
+        for (int i = 0; i < Q; ++i)
+          for (int a = 0; a < 3; ++a) j[a] += c[i][a] * h[i];
+      }
+  return j;
+}
+
+template <class T>
+void Lattice<T>::step() {
+  SweepArgs<T> a;
+  a.f = f_.get();
+  a.force = force_ ? force_.get() : nullptr;
+  a.stride = stride_;
+  a.nx = p_.nx;
+  a.ny = p_.ny;
+  a.nz = p_.nz;
+  a.walls = p_.walls;
+  a.wall_speed = p_.wall_speed;
+  a.forcing = p_.forcing;
+  a.rates = make_rates<T>(p_);
+  a.threads = threads_;
+  a.odd = steps_ % 2 == 1;
+  sweep(a);
+  ++steps_;
+}
+
+template class Lattice<double>;
+template class Lattice<float>;
+
+}  // namespace rbcx::lattice

@@ -1,0 +1,123 @@
+#pragma once
+// The D3Q19 fluid: storage, boundaries and the fused stream-collide step.
+//
+// Layout: structure of arrays, one array per direction, x fastest. Streaming is in place by
+// the AA pattern (Bailey et al. 2009): an even step reads and writes a cell's own 19 slots
+// (writing each post-collision value into the opposite slot), an odd step reads from the
+// neighbours' opposite slots and writes to the neighbours' own slots. Both steps touch exactly
+// 19 loads and 19 stores per cell, with no second lattice and no write-allocate traffic.
+//
+// Boundaries: periodic in x and z (and in y when walls are off). The y walls sit half-way
+// between cells (y = -1/2 and y = ny - 1/2) and use bounce-back with Ladd's moving-wall term
+//   f_ibar(x, t+1) = f_i*(x, t) - 6 w_i rho0 c_i.u_wall      (c_i pointing into the wall),
+// with the top wall at +wall_speed along x and the bottom one at -wall_speed.
+#include <array>
+#include <cstddef>
+#include <memory>
+
+#include "lattice/d3q19.hpp"
+#include "lattice/params.hpp"
+
+namespace rbcx::lattice {
+
+struct Macro {
+  double rho;
+  double u[3];  // Guo: (sum c f + F/2) / rho, the second-order velocity; Luo: sum c f / rho
+};
+
+template <class T>
+class Lattice {
+ public:
+  explicit Lattice(const Params& p);  // validates p; populations start at rest (rho = 1)
+  Lattice(Lattice&&) noexcept = default;
+  Lattice& operator=(Lattice&&) noexcept = default;
+
+  const Params& params() const { return p_; }
+  std::size_t cells() const { return n_; }
+  long steps() const { return steps_; }
+  // Shear rate of the wall-driven Couette flow, 2 U / ny (walls ny apart).
+  double shear_rate() const { return p_.walls ? 2.0 * p_.wall_speed / p_.ny : 0.0; }
+  // y of a cell centre measured from the channel centre (the seed's y in u = gammadot y).
+  double y_centred(int y) const { return y - 0.5 * (p_.ny - 1); }
+
+  // Populations at rest (rho = 1, u = 0).
+  void init_rest();
+  // Steady Couette state u = (gammadot y, 0, 0): equilibrium plus its first-order
+  // non-equilibrium part -3 tau w_i rho c_ix c_iy gammadot, so a run starts at steady flow.
+  void init_shear();
+  // Equilibrium at rho = 1 with the velocity u(x, y, z) returns (lattice units).
+  template <class F>
+  void init_velocity(F&& u);
+
+  // Body-force density (lattice units), one array per component; needs Params::force_field.
+  bool has_force() const { return static_cast<bool>(force_); }
+  T* force(int component);
+  const T* force(int component) const;
+  void set_uniform_force(double fx, double fy, double fz);
+  void clear_force();
+
+  void step();
+  void run(long n) {
+    for (long s = 0; s < n; ++s) step();
+  }
+
+  std::size_t index(int x, int y, int z) const {
+    return static_cast<std::size_t>(x) + static_cast<std::size_t>(p_.nx) *
+                                             (static_cast<std::size_t>(y) + static_cast<std::size_t>(p_.ny) * z);
+  }
+  // The 19 populations f_i (not shifted) that the next collision at this cell will read.
+  void populations(int x, int y, int z, double f[d3q19::Q]) const;
+  // The same as h_i = f_i - w_i, the stored (shifted) form.
+  void shifted_populations(int x, int y, int z, double h[d3q19::Q]) const;
+  Macro macro(int x, int y, int z) const;
+  double mass() const;                      // sum over cells of rho
+  std::array<double, 3> momentum() const;   // sum over cells of sum_i c_i f_i
+
+  // Bytes one cell update moves at the least: 19 loads + 19 stores (+ the force field).
+  std::size_t bytes_per_update() const {
+    return 2 * d3q19::Q * sizeof(T) + (has_force() ? 3 * sizeof(T) : 0);
+  }
+
+ private:
+  struct Free {
+    void operator()(T* p) const;
+  };
+  using Buffer = std::unique_ptr<T[], Free>;
+  static Buffer allocate(std::size_t count);
+
+  T* pop(int i) { return f_.get() + static_cast<std::size_t>(i) * stride_; }
+  const T* pop(int i) const { return f_.get() + static_cast<std::size_t>(i) * stride_; }
+  void set_cell(std::size_t idx, const double f[d3q19::Q]);
+
+  Params p_;
+  std::size_t n_ = 0;       // cells
+  std::size_t stride_ = 0;  // elements between direction arrays (padded against cache aliasing)
+  Buffer f_;                // 19 * stride_ shifted populations h_i = f_i - w_i
+  Buffer force_;            // 3 * stride_ force density, or empty
+  long steps_ = 0;
+  int threads_ = 1;
+};
+
+template <class T>
+template <class F>
+void Lattice<T>::init_velocity(F&& u) {
+  using namespace d3q19;
+  steps_ = 0;
+  for (int z = 0; z < p_.nz; ++z)
+    for (int y = 0; y < p_.ny; ++y)
+      for (int x = 0; x < p_.nx; ++x) {
+        const std::array<double, 3> v = u(x, y, z);
+        const double usq = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+        double f[Q];
+        for (int i = 0; i < Q; ++i) {
+          const double cu = c[i][0] * v[0] + c[i][1] * v[1] + c[i][2] * v[2];
+          f[i] = w[i] * (1.0 + 3.0 * cu + 4.5 * cu * cu - 1.5 * usq);
+        }
+        set_cell(index(x, y, z), f);
+      }
+}
+
+extern template class Lattice<double>;
+extern template class Lattice<float>;
+
+}  // namespace rbcx::lattice

@@ -1,0 +1,25 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# rbcx_test(name LABEL files...): one executable per test file group, its tests labelled so
+# `ctest -L fast` / `-L validation` select them.
+function(rbcx_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main ${RBCX_TEST_LIBS})
+  rbcx_target_defaults(${name})
+  # One OpenMP thread per test process: ctest runs tests in parallel, and spinning OpenMP
+  # barriers of two processes on two cores slow each other down badly. Tests that need more
+  # threads ask for them explicitly.
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT OMP_NUM_THREADS=1
+                       DISCOVERY_TIMEOUT 60)
+endfunction()
+
+set(RBCX_TEST_LIBS rbcx_lattice)
+rbcx_test(test_lattice_fast fast
+  lattice/test_params.cpp
+  lattice/test_conservation.cpp
+  lattice/test_couette.cpp)
+rbcx_test(test_lattice_validation validation
+  lattice/test_poiseuille.cpp
+  lattice/test_shear_wave.cpp
+  lattice/test_precision.cpp)
