@@ -11,7 +11,6 @@ endforeach()
 target_compile_options(rbcx_sweep_avx2 PRIVATE -march=x86-64-v3)
 target_compile_options(rbcx_sweep_avx512 PRIVATE -march=x86-64-v4 -mprefer-vector-width=512
                        --param=vect-partial-vector-usage=2)
-target_compile_definitions(rbcx_sweep_avx512 PRIVATE RBCX_MASKED_TAIL)
 
 add_library(rbcx_lattice STATIC
   lattice/params.cpp

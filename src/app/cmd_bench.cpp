@@ -2,7 +2,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -18,7 +17,7 @@ namespace {
 const char* lattice_usage =
     "usage: rbcx bench lattice [--sizes 64,128] [--threads 1,2] [--precision double,float]\n"
     "                          [--seconds S] [--no-force] [--json]\n"
-    "Measures the STREAM triad bandwidth first, then the D3Q19 step (TRT, Guo force field,\n"
+    "Measures the STREAM triad bandwidth, then the D3Q19 step (TRT, Guo force field,\n"
     "moving walls) in million lattice updates per second (MLUPS) and as a fraction of the\n"
     "triad bandwidth, counting 19 loads + 19 stores per cell (304 B double, 152 B float).\n";
 
@@ -83,14 +82,12 @@ int bench_lattice_cmd(int argc, char** argv) {
     }
   }
 
-  std::map<int, double> stream;
-  for (int t : threads) {
-    stream[t] = perf::stream_triad(t).bytes_per_second;
-    if (!json) std::printf("STREAM triad, %d thread%s: %.2f GB/s\n", t, t > 1 ? "s" : "", stream[t] * 1e-9);
-  }
+  // The triad is measured right before each configuration, so the ratio compares the kernel
+  // with what the memory system gives at that moment (this machine is shared and its bandwidth
+  // drifts by tens of percent over minutes).
   if (!json)
-    std::printf("\n%6s %7s %9s %9s %10s %10s %9s\n", "size", "threads", "precision", "MLUPS", "B/update",
-                "GB/s", "roofline");
+    std::printf("%6s %7s %9s %9s %10s %10s %10s %9s\n", "size", "threads", "precision", "MLUPS", "B/update",
+                "GB/s", "triad GB/s", "roofline");
   std::vector<perf::LatticeBenchResult> results;
   for (int s : sizes)
     for (const std::string& prec : precisions)
@@ -101,11 +98,12 @@ int bench_lattice_cmd(int argc, char** argv) {
         cfg.precision = prec;
         cfg.force_field = force;
         cfg.seconds = seconds;
-        const perf::LatticeBenchResult r = perf::bench_lattice(cfg, stream[t]);
+        const double triad = perf::stream_triad(t).bytes_per_second;
+        const perf::LatticeBenchResult r = perf::bench_lattice(cfg, triad);
         results.push_back(r);
         if (!json)
-          std::printf("%5d^3 %7d %9s %9.1f %10.0f %10.2f %8.1f%%\n", s, t, prec.c_str(), r.mlups,
-                      r.bytes_per_update, r.bandwidth * 1e-9, 100.0 * r.roofline_fraction);
+          std::printf("%5d^3 %7d %9s %9.1f %10.0f %10.2f %10.2f %8.1f%%\n", s, t, prec.c_str(), r.mlups,
+                      r.bytes_per_update, r.bandwidth * 1e-9, triad * 1e-9, 100.0 * r.roofline_fraction);
         std::fflush(stdout);
       }
   if (json) {

@@ -24,13 +24,15 @@ struct Rates {
   T omega_minus;  // 1 / tau-  (= omega_plus for BGK)
   T src_plus;     // Guo: 1 - omega+/2; Luo: 0 (no even source)
   T src_minus;    // Guo: 1 - omega-/2; Luo: 1
+  T half_omega_plus;
+  T half_omega_minus;
 };
 
 template <class T>
 Rates<T> make_rates(const Params& p) {
   const double op = 1.0 / p.tau, om = 1.0 / tau_minus(p);
   const bool guo = p.forcing == Forcing::guo;
-  return {T(op), T(om), T(guo ? 1.0 - 0.5 * op : 0.0), T(guo ? 1.0 - 0.5 * om : 1.0)};
+  return {T(op), T(om), T(guo ? 1.0 - 0.5 * op : 0.0), T(guo ? 1.0 - 0.5 * om : 1.0), T(0.5 * op), T(0.5 * om)};
 }
 
 namespace detail {
@@ -62,23 +64,36 @@ template <int I, int Axis, class T>
   else if constexpr (a < 0) acc -= v;
 }
 
+// Per-cell factors of one weight class (w = 1/18 or 1/36), hoisted out of the pair loop so a
+// pair costs about 20 flops:
+//   omega+ (heq+ - h+) = ev_const + ev_slope t - (omega+/2)(h_i + h_j),  t = 9/2 (c.u)^2 - 3/2 u.u
+//   omega- (heq- - h-) = od_slope (c.u)     - (omega-/2)(h_i - h_j)
+//   Guo even source    = src9 (c.u)(c.F) - src_uF,   odd source = src3 (c.F)
+template <class T>
+struct ClassFactors {
+  T ev_const, ev_slope, od_slope, src9, src_uF, src3;
+};
+
+template <class T>
+[[gnu::always_inline]] inline ClassFactors<T> class_factors(double wc, T drho, T rho, T uF, const Rates<T>& r) {
+  const T W = T(wc);
+  return {r.omega_plus * W * drho, r.omega_plus * W * rho, r.omega_minus * T(3) * W * rho,
+          r.src_plus * T(9) * W,   r.src_plus * T(3) * W * uF, r.src_minus * T(3) * W};
+}
+
 // Relaxation of the pair (I, I+1) = (2K+1, 2K+2).
 template <int K, class T, Forcing Fm, bool HasForce>
-[[gnu::always_inline]] inline void relax_pair(T* h, T drho, T rho, T ux, T uy, T uz, T usq, T fx, T fy, T fz,
-                                              T uF, const Rates<T>& r) {
+[[gnu::always_inline]] inline void relax_pair(T* h, T ux, T uy, T uz, T usq, T fx, T fy, T fz,
+                                              const ClassFactors<T>& k, const Rates<T>& r) {
   constexpr int i = 2 * K + 1, j = i + 1;
-  const T wi = T(d3q19::w[i]);
   const T cu = cdot<i>(ux, uy, uz);
-  const T eq_even = wi * (drho + rho * (T(4.5) * cu * cu - usq));
-  const T eq_odd = T(3) * wi * rho * cu;
-  const T hp = T(0.5) * (h[i] + h[j]);
-  const T hm = T(0.5) * (h[i] - h[j]);
-  T dp = -r.omega_plus * (hp - eq_even);
-  T dm = -r.omega_minus * (hm - eq_odd);
+  const T t = T(4.5) * cu * cu - usq;
+  T dp = k.ev_const + k.ev_slope * t - r.half_omega_plus * (h[i] + h[j]);
+  T dm = k.od_slope * cu - r.half_omega_minus * (h[i] - h[j]);
   if constexpr (HasForce) {
     const T cF = cdot<i>(fx, fy, fz);
-    if constexpr (Fm == Forcing::guo) dp += r.src_plus * wi * (T(9) * cu * cF - T(3) * uF);
-    dm += r.src_minus * T(3) * wi * cF;
+    if constexpr (Fm == Forcing::guo) dp += k.src9 * cu * cF - k.src_uF;
+    dm += k.src3 * cF;
   }
   h[i] += dp + dm;
   h[j] += dp - dm;
@@ -119,7 +134,10 @@ template <class T, Forcing Fm, bool HasForce, int... K>
     if constexpr (HasForce && Fm == Forcing::guo) d -= r.src_plus * T(3.0 * d3q19::w[0]) * uF;
     h[0] += d;
   }
-  (relax_pair<K, T, Fm, HasForce>(h, drho, rho, ux, uy, uz, usq, fx, fy, fz, uF, r), ...);
+  const ClassFactors<T> axis = class_factors<T>(d3q19::w[1], drho, rho, uF, r);
+  const ClassFactors<T> diag = class_factors<T>(d3q19::w[7], drho, rho, uF, r);
+  // Pairs 0-2 are the axis directions (w = 1/18), pairs 3-8 the diagonals (w = 1/36).
+  (relax_pair<K, T, Fm, HasForce>(h, ux, uy, uz, usq, fx, fy, fz, K < 3 ? axis : diag, r), ...);
 }
 }  // namespace detail
 

@@ -44,7 +44,11 @@ Lattice<T>::Lattice(const Params& p) : p_(p) {
   // Direction arrays start 192 bytes apart modulo 4 KiB, so the 38 streams of a step do not
   // fall into the same cache sets.
   const std::size_t page = 4096 / sizeof(T);
-  stride_ = (n_ + page - 1) / page * page + 192 / sizeof(T);
+  const std::size_t line = 64 / sizeof(T);
+  first_ = line;
+  pitch_ = (first_ + p_.nx + 1 + line - 1) / line * line;
+  stored_ = pitch_ * p_.ny * p_.nz;
+  stride_ = (stored_ + page - 1) / page * page + 192 / sizeof(T);
   threads_ = p_.threads > 0 ? p_.threads : omp_get_max_threads();
   f_ = allocate(Q * stride_);
   if (p_.force_field) {
@@ -77,14 +81,29 @@ void Lattice<T>::init_shear() {
           f[i] = w[i] * (1.0 + 3.0 * cu + 4.5 * cu * cu - 1.5 * ux * ux) -
                  3.0 * tau * w[i] * c[i][0] * c[i][1] * g;
         }
-        set_cell(index(x, y, z), f);
+        set_cell(x, y, z, f);
       }
     }
 }
 
 template <class T>
-void Lattice<T>::set_cell(std::size_t idx, const double f[Q]) {
-  for (int i = 0; i < Q; ++i) pop(i)[idx] = T(f[i] - w[i]);
+std::size_t Lattice<T>::slot_index(int i, int x, int y, int z) const {
+  const int ys = y - c[i][1];
+  const bool bounced = p_.walls && (ys < 0 || ys >= p_.ny);
+  if (steps_ % 2 == 0 && !bounced) {
+    if (c[i][0] == 1 && x == 0) return index(p_.nx, y, z);
+    if (c[i][0] == -1 && x == p_.nx - 1) return index(-1, y, z);
+  }
+  return index(x, y, z);
+}
+
+template <class T>
+void Lattice<T>::set_cell(int x, int y, int z, const double f[Q]) {
+  // Written where the next even step looks for them (slot_index), and into the real cell.
+  for (int i = 0; i < Q; ++i) {
+    pop(i)[index(x, y, z)] = T(f[i] - w[i]);
+    pop(i)[slot_index(i, x, y, z)] = T(f[i] - w[i]);
+  }
 }
 
 template <class T>
@@ -103,7 +122,7 @@ void Lattice<T>::set_uniform_force(double fx, double fy, double fz) {
   const double v[3] = {fx, fy, fz};
   for (int a = 0; a < 3; ++a) {
     T* F = force(a);
-    for (std::size_t k = 0; k < n_; ++k) F[k] = T(v[a]);
+    for (std::size_t k = 0; k < stored_; ++k) F[k] = T(v[a]);
   }
 }
 
@@ -116,7 +135,7 @@ template <class T>
 void Lattice<T>::shifted_populations(int x, int y, int z, double h[Q]) const {
   const std::size_t idx = index(x, y, z);
   if (steps_ % 2 == 0) {
-    for (int i = 0; i < Q; ++i) h[i] = pop(i)[idx];
+    for (int i = 0; i < Q; ++i) h[i] = pop(i)[slot_index(i, x, y, z)];
     return;
   }
   // After an even step the value that will arrive along c_i sits in the opposite slot of the
@@ -193,6 +212,8 @@ void Lattice<T>::step() {
   a.f = f_.get();
   a.force = force_ ? force_.get() : nullptr;
   a.stride = stride_;
+  a.first = first_;
+  a.pitch = pitch_;
   a.nx = p_.nx;
   a.ny = p_.ny;
   a.nz = p_.nz;

@@ -1,7 +1,9 @@
 #pragma once
 // The D3Q19 fluid: storage, boundaries and the fused stream-collide step.
 //
-// Layout: structure of arrays, one array per direction, x fastest. Streaming is in place by
+// Layout: structure of arrays, one array per direction, x fastest; each x-row carries one ghost
+// cell at either end (x = -1 and x = nx) that stands in for the periodic neighbour, so the
+// sweep's vector loops never wrap (see sweep_kernel.cpp). Streaming is in place by
 // the AA pattern (Bailey et al. 2009): an even step reads and writes a cell's own 19 slots
 // (writing each post-collision value into the opposite slot), an odd step reads from the
 // neighbours' opposite slots and writes to the neighbours' own slots. Both steps touch exactly
@@ -61,9 +63,10 @@ class Lattice {
     for (long s = 0; s < n; ++s) step();
   }
 
+  // Storage index of cell (x, y, z); x may be -1 or nx (the row's ghost cells).
   std::size_t index(int x, int y, int z) const {
-    return static_cast<std::size_t>(x) + static_cast<std::size_t>(p_.nx) *
-                                             (static_cast<std::size_t>(y) + static_cast<std::size_t>(p_.ny) * z);
+    return first_ + static_cast<std::ptrdiff_t>(x) +
+           pitch_ * (static_cast<std::size_t>(y) + static_cast<std::size_t>(p_.ny) * z);
   }
   // The 19 populations f_i (not shifted) that the next collision at this cell will read.
   void populations(int x, int y, int z, double f[d3q19::Q]) const;
@@ -87,10 +90,18 @@ class Lattice {
 
   T* pop(int i) { return f_.get() + static_cast<std::size_t>(i) * stride_; }
   const T* pop(int i) const { return f_.get() + static_cast<std::size_t>(i) * stride_; }
-  void set_cell(std::size_t idx, const double f[d3q19::Q]);
+  void set_cell(int x, int y, int z, const double f[d3q19::Q]);
+  // Where the current value of slot i of cell (x, y, z) is stored: after an odd step the values
+  // streamed across the periodic x boundary still sit in the ghost cells.
+  std::size_t slot_index(int i, int x, int y, int z) const;
 
   Params p_;
-  std::size_t n_ = 0;       // cells
+  std::size_t n_ = 0;       // cells (without ghosts)
+  std::size_t stored_ = 0;  // storage elements per direction: rows of pitch_
+  // Rows start cache-line aligned at x = 0 (first_ elements into the row, with the x = -1
+  // ghost just before) and are pitch_ elements long, so vector loads never split cache lines.
+  std::size_t first_ = 0;
+  std::size_t pitch_ = 0;
   std::size_t stride_ = 0;  // elements between direction arrays (padded against cache aliasing)
   Buffer f_;                // 19 * stride_ shifted populations h_i = f_i - w_i
   Buffer force_;            // 3 * stride_ force density, or empty
@@ -113,7 +124,7 @@ void Lattice<T>::init_velocity(F&& u) {
           const double cu = c[i][0] * v[0] + c[i][1] * v[1] + c[i][2] * v[2];
           f[i] = w[i] * (1.0 + 3.0 * cu + 4.5 * cu * cu - 1.5 * usq);
         }
-        set_cell(index(x, y, z), f);
+        set_cell(x, y, z, f);
       }
 }
 

@@ -10,9 +10,12 @@ namespace rbcx::lattice {
 
 template <class T>
 struct SweepArgs {
-  T* f = nullptr;              // 19 direction arrays, `stride` elements apart (shifted h = f - w)
+  T* f = nullptr;              // 19 direction arrays, `stride` elements apart (shifted h = f - w),
+                               // rows of `pitch` elements, ghosts at x = -1 and x = nx
   const T* force = nullptr;    // 3 component arrays, `stride` apart, or null
   std::size_t stride = 0;
+  std::size_t first = 0;       // offset of x = 0 within a row (x = -1 is the ghost before it)
+  std::size_t pitch = 0;       // elements per row
   int nx = 0, ny = 0, nz = 0;
   bool walls = true;
   double wall_speed = 0.0;
