@@ -65,6 +65,12 @@ void sweep_impl(const SweepArgs<T>& a) {
   };
   auto arr = [base, stride](int i) { return base + static_cast<std::size_t>(i) * stride; };
 
+  // Offsets of the odd step's neighbour rows from this row, for rows away from the y walls and
+  // the z wrap (most rows): there the pointer set-up is 19 additions.
+  std::ptrdiff_t row_step[Q];
+  for (int i = 0; i < Q; ++i)
+    row_step[i] = static_cast<std::ptrdiff_t>(pitch) * (c[i][1] + static_cast<std::ptrdiff_t>(ny) * c[i][2]);
+
 #pragma omp parallel for schedule(static) num_threads(a.threads)
   for (int row = 0; row < rows; ++row) {
     const int y = row % ny, z = row / ny;
@@ -73,41 +79,51 @@ void sweep_impl(const SweepArgs<T>& a) {
     T* dst[Q];
     T add_src[Q], add_dst[Q];
     bool wall_row = false;
-    for (int i = 0; i < Q; ++i) {
-      add_src[i] = add_dst[i] = T(0);
-      const int cx = c[i][0], cy = c[i][1], cz = c[i][2];
-      if constexpr (!Odd) {
-        // Even step: own slots in, opposite slots out.
-        src[i] = arr(i) + here;
-        dst[i] = arr(opposite(i)) + here;
-        continue;
+    const bool plain = y > 0 && y < ny - 1 && z > 0 && z < nz - 1;
+    if (!Odd || plain) {
+#pragma GCC unroll 19
+      for (int i = 0; i < Q; ++i) {
+        if constexpr (Odd) {
+          src[i] = arr(opposite(i)) + here - row_step[i] - c[i][0];
+          dst[i] = arr(i) + here + row_step[i] + c[i][0];
+        } else {
+          // Even step: own slots in, opposite slots out.
+          src[i] = arr(i) + here;
+          dst[i] = arr(opposite(i)) + here;
+        }
       }
-      // Population i arriving at x came from x - c_i (its opposite slot there), or bounced off
-      // a wall back into this cell's own slot i.
-      const int ys = y - cy;
-      if (a.walls && (ys < 0 || ys >= ny)) {
-        const double uw = ys < 0 ? -a.wall_speed : a.wall_speed;
-        src[i] = arr(i) + here;
-        add_src[i] = T(6.0 * w[i] * cx * uw);
-        wall_row = true;
-      } else {
-        src[i] = arr(opposite(i)) + row_of(wrap(ys, ny), wrap(z - cz, nz)) - cx;
-      }
-      // Post-collision population i goes to x + c_i, slot i, or bounces back into this cell's
-      // opposite slot.
-      const int yd = y + cy;
-      if (a.walls && (yd < 0 || yd >= ny)) {
-        const double uw = yd < 0 ? -a.wall_speed : a.wall_speed;
-        dst[i] = arr(opposite(i)) + here;
-        add_dst[i] = T(-6.0 * w[i] * cx * uw);
-        wall_row = true;
-      } else {
-        dst[i] = arr(i) + row_of(wrap(yd, ny), wrap(z + cz, nz)) + cx;
+    } else {
+      for (int i = 0; i < Q; ++i) {
+        add_src[i] = add_dst[i] = T(0);
+        const int cx = c[i][0], cy = c[i][1], cz = c[i][2];
+        // Population i arriving at x came from x - c_i (its opposite slot there), or bounced
+        // off a wall back into this cell's own slot i.
+        const int ys = y - cy;
+        if (a.walls && (ys < 0 || ys >= ny)) {
+          const double uw = ys < 0 ? -a.wall_speed : a.wall_speed;
+          src[i] = arr(i) + here;
+          add_src[i] = T(6.0 * w[i] * cx * uw);
+          wall_row = true;
+        } else {
+          src[i] = arr(opposite(i)) + row_of(wrap(ys, ny), wrap(z - cz, nz)) - cx;
+        }
+        // Post-collision population i goes to x + c_i, slot i, or bounces back into this
+        // cell's opposite slot.
+        const int yd = y + cy;
+        if (a.walls && (yd < 0 || yd >= ny)) {
+          const double uw = yd < 0 ? -a.wall_speed : a.wall_speed;
+          dst[i] = arr(opposite(i)) + here;
+          add_dst[i] = T(-6.0 * w[i] * cx * uw);
+          wall_row = true;
+        } else {
+          dst[i] = arr(i) + row_of(wrap(yd, ny), wrap(z + cz, nz)) + cx;
+        }
       }
     }
     if constexpr (!Odd) {
       // Take in what the last odd step streamed across x (into the ghosts); a slot refilled
       // by a wall bounce was written straight into the real cell.
+#pragma GCC unroll 19
       for (int i = 1; i < Q; ++i) {
         const int ys = y - c[i][1];
         if (a.walls && (ys < 0 || ys >= ny)) continue;
@@ -131,6 +147,7 @@ void sweep_impl(const SweepArgs<T>& a) {
     if constexpr (!Odd) {
       // Give out what the next odd step will stream across x: slot j of the edge cell that an
       // upwind neighbour beyond the boundary reads.
+#pragma GCC unroll 19
       for (int j = 1; j < Q; ++j) {
         T* p = arr(j) + here;
         if (c[j][0] == -1) p[-1] = p[nx - 1];
