@@ -42,8 +42,14 @@ TEST(LatticeShearWave, DecaysAtTheLatticeViscosity) {
     for (double tau : {0.6, 0.8, 1.0, 1.5}) {
       const double nu = (tau - 0.5) / 3.0;
       const double k = 2.0 * M_PI / 64;
-      const double err = std::abs(measured_nu<double>(c, tau, 64) / nu - 1.0);
-      // Dispersion error is O(k^2): bounded by k^2 itself (1% here).
-      EXPECT_LT(err, k * k) << name(c) << " tau=" << tau;
+      const double e64 = std::abs(measured_nu<double>(c, tau, 64) / nu - 1.0);
+      const double e32 = std::abs(measured_nu<double>(c, tau, 32) / nu - 1.0);
+      // The dispersion error is O(k^2): bounded by k^2 itself (1% at L = 64) ...
+      EXPECT_LT(e64, k * k) << name(c) << " tau=" << tau;
+      // ... and falls by 4 when the wavelength doubles (BGK at tau = 1 is better still, O(k^4),
+      // and sits at the 1e-7 level, where the order is not measurable).
+      if (e32 > 1e-4) {
+        EXPECT_NEAR(std::log2(e32 / e64), 2.0, 0.1) << name(c) << " tau=" << tau;
+      }
     }
 }
