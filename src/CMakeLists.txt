@@ -22,6 +22,19 @@ target_include_directories(rbcx_lattice PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rbcx_lattice PUBLIC OpenMP::OpenMP_CXX)
 rbcx_target_defaults(rbcx_lattice)
 
+# Membrane mechanics: meshes, shapes, elastic laws, bending, penalties. Eigen only.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+add_library(rbcx_membrane STATIC
+  membrane/mesh.cpp
+  membrane/shapes.cpp
+  membrane/elastic.cpp
+  membrane/bending.cpp
+  membrane/penalties.cpp
+  membrane/membrane.cpp)
+target_include_directories(rbcx_membrane PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rbcx_membrane PUBLIC Eigen3::Eigen)
+rbcx_target_defaults(rbcx_membrane)
+
 # Measurements shared by `rbcx bench` and the Google Benchmark targets.
 add_library(rbcx_perf STATIC
   bench/stream.cpp

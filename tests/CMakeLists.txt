@@ -5,7 +5,7 @@ include(GoogleTest)
 # `ctest -L fast` / `-L validation` select them.
 function(rbcx_test name label)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE GTest::gtest_main ${RBCX_TEST_LIBS})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main GTest::gmock ${RBCX_TEST_LIBS})
   rbcx_target_defaults(${name})
   # One OpenMP thread per test process: ctest runs tests in parallel, and spinning OpenMP
   # barriers of two processes on two cores slow each other down badly. Tests that need more
@@ -23,3 +23,10 @@ rbcx_test(test_lattice_validation validation
   lattice/test_poiseuille.cpp
   lattice/test_shear_wave.cpp
   lattice/test_precision.cpp)
+
+set(RBCX_TEST_LIBS rbcx_membrane)
+rbcx_test(test_membrane_fast fast
+  membrane/test_mesh.cpp
+  membrane/test_elastic.cpp
+  membrane/test_bending.cpp
+  membrane/test_penalties.cpp)

@@ -1,0 +1,85 @@
+#include "membrane/bending.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+namespace rbcx::membrane {
+
+double dihedral_angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                      const Eigen::Vector3d& d) {
+  const Eigen::Vector3d e = b - a;
+  const Eigen::Vector3d n1 = e.cross(c - a), n2 = (a - b).cross(d - b);
+  return std::atan2(n1.cross(n2).dot(e) / e.norm(), n1.dot(n2));
+}
+
+Bending::Bending(const Mesh& ref, double kappa, BendingReference mode)
+    : tri_(ref.triangles), kb_(2.0 * kappa / std::sqrt(3.0)) {
+  if (!(kappa >= 0.0) || !std::isfinite(kappa))
+    throw std::invalid_argument("bending modulus must be >= 0, got " + std::to_string(kappa));
+  // Each directed edge (a, b) belongs to exactly one counter-clockwise triangle; its wing is the
+  // third node. The hinge pairs it with the triangle holding (b, a).
+  std::map<std::pair<int, int>, int> wing;
+  for (const Triangle& t : ref.triangles)
+    for (int k = 0; k < 3; ++k) wing[{t[k], t[(k + 1) % 3]}] = t[(k + 2) % 3];
+  for (const auto& [edge, c] : wing) {
+    const auto [a, b] = edge;
+    if (a > b) continue;  // one hinge per undirected edge
+    const auto other = wing.find({b, a});
+    if (other == wing.end()) throw std::invalid_argument("bending needs a closed, consistently oriented mesh");
+    const int d = other->second;
+    const double theta0 = mode == BendingReference::shape
+                              ? dihedral_angle(ref.nodes.col(a), ref.nodes.col(b), ref.nodes.col(c), ref.nodes.col(d))
+                              : 0.0;
+    hinges_.push_back({a, b, c, d, theta0});
+  }
+}
+
+double Bending::accumulate(const Points& x, Points* f) const {
+  double energy = 0.0;
+  for (const Hinge& h : hinges_) {
+    const Eigen::Vector3d a = x.col(h.a), b = x.col(h.b), c = x.col(h.c), d = x.col(h.d);
+    const Eigen::Vector3d e = b - a;
+    const Eigen::Vector3d n1 = e.cross(c - a), n2 = (a - b).cross(d - b);
+    const double len = e.norm();
+    const double theta = std::atan2(n1.cross(n2).dot(e) / len, n1.dot(n2));
+    energy += kb_ * (1.0 - std::cos(theta - h.theta0));
+    if (!f) continue;
+    // Gradient of theta (Bridson, Marino & Fedkiw 2003, with theta > 0 convex): the wings move
+    // along their triangle's normal, the edge ends share the rest so the sum vanishes.
+    const Eigen::Vector3d u1 = n1 / n1.squaredNorm(), u2 = n2 / n2.squaredNorm();
+    const Eigen::Vector3d eh = e / len;
+    const Eigen::Vector3d dc = -len * u1, dd = -len * u2;
+    const Eigen::Vector3d da = -((c - b).dot(eh) * u1 + (d - b).dot(eh) * u2);
+    const Eigen::Vector3d db = (c - a).dot(eh) * u1 + (d - a).dot(eh) * u2;
+    const double s = -kb_ * std::sin(theta - h.theta0);  // -dE/dtheta
+    f->col(h.a) += s * da;
+    f->col(h.b) += s * db;
+    f->col(h.c) += s * dc;
+    f->col(h.d) += s * dd;
+  }
+  return energy;
+}
+
+double Bending::add_forces(const Points& x, Points& f) const { return accumulate(x, &f); }
+double Bending::energy(const Points& x) const { return accumulate(x, nullptr); }
+
+std::vector<double> Bending::mean_curvature(const Points& x) const {
+  const Eigen::Index n = x.cols();
+  std::vector<double> H(static_cast<std::size_t>(n), 0.0), A(static_cast<std::size_t>(n), 0.0);
+  for (const Hinge& h : hinges_) {
+    const double w = dihedral_angle(x.col(h.a), x.col(h.b), x.col(h.c), x.col(h.d)) * (x.col(h.b) - x.col(h.a)).norm();
+    H[h.a] += 0.25 * w;
+    H[h.b] += 0.25 * w;
+  }
+  for (const Triangle& t : tri_) {
+    const double a = 0.5 * (x.col(t[1]) - x.col(t[0])).cross(x.col(t[2]) - x.col(t[0])).norm() / 3.0;
+    for (int k = 0; k < 3; ++k) A[t[k]] += a;
+  }
+  for (std::size_t i = 0; i < H.size(); ++i) H[i] /= A[i];
+  return H;
+}
+
+}  // namespace rbcx::membrane

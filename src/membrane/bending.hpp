@@ -1,0 +1,52 @@
+#pragma once
+// Bending by dihedral angles (Kantor & Nelson 1987 form, as in Mirheo's "Kantor" kernel):
+//   E = kb sum_edges [ 1 - cos(theta - theta0) ],   theta = angle between the normals of the two
+// triangles at an edge (positive where the surface is convex), theta0 = 0 (no spontaneous
+// curvature) or the reference shape's own angle.
+//
+// Calibration (reference notes, section 6.2): kb = 2 kappa / sqrt(3) makes kappa the Helfrich
+// modulus (energy kappa/2 int (2H)^2) for the *forces*; it matches Helfrich on a cylinder, which
+// has no Gaussian curvature. Matching the sphere energy 8 pi kappa instead would give ~3x larger
+// forces, because on a closed surface part of the sphere's discrete energy is an effective
+// Gaussian-curvature term that produces no force.
+#include <vector>
+
+#include "membrane/mesh.hpp"
+
+namespace rbcx::membrane {
+
+enum class BendingReference {
+  flat,   // theta0 = 0: zero spontaneous curvature
+  shape,  // theta0 = the reference shape's angles: the stress-free shape has no bending energy
+};
+
+class Bending {
+ public:
+  Bending(const Mesh& reference, double kappa, BendingReference ref);
+
+  double add_forces(const Points& x, Points& f) const;  // adds forces, returns energy
+  double energy(const Points& x) const;
+  // Discrete mean curvature H_i = (1 / 4 A_i) sum over edges at i of theta_e |e| (Steiner's
+  // formula shared between the edge's two ends; A_i = one third of the adjacent triangle areas).
+  // Positive where convex; uses the same dihedral angles as the energy.
+  std::vector<double> mean_curvature(const Points& x) const;
+  double kb() const { return kb_; }
+
+ private:
+  struct Hinge {
+    int a, b;     // the edge
+    int c, d;     // wings: triangle (a, b, c) and triangle (b, a, d), both counter-clockwise
+    double theta0;
+  };
+  double accumulate(const Points& x, Points* f) const;
+
+  std::vector<Hinge> hinges_;
+  std::vector<Triangle> tri_;
+  double kb_;
+};
+
+// Signed dihedral angle at edge (a, b) between triangles (a, b, c) and (b, a, d).
+double dihedral_angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                      const Eigen::Vector3d& d);
+
+}  // namespace rbcx::membrane

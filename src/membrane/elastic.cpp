@@ -1,0 +1,88 @@
+#include "membrane/elastic.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <stdexcept>
+
+namespace rbcx::membrane {
+
+ElasticLaw make_law(const std::string& name, double Es, double C) {
+  if (!(Es > 0.0) || !std::isfinite(Es))
+    throw std::invalid_argument("membrane modulus Es must be a positive number, got " + std::to_string(Es));
+  if (name == "skalak") {
+    if (!(C > 0.0) || !std::isfinite(C))
+      throw std::invalid_argument("cell.C (Skalak area coefficient) must be > 0, got " + std::to_string(C));
+    return Skalak{Es, C};
+  }
+  if (name == "neo-hookean") return NeoHookean{Es};
+  throw std::invalid_argument("unknown membrane law \"" + name + "\"; allowed: \"skalak\", \"neo-hookean\"");
+}
+
+const char* law_name(const ElasticLaw& law) {
+  return std::holds_alternative<Skalak>(law) ? "skalak" : "neo-hookean";
+}
+
+Elasticity::Elasticity(const Mesh& ref, const ElasticLaw& law) : tri_(ref.triangles), law_(law) {
+  el_.reserve(tri_.size());
+  area0_.reserve(tri_.size());
+  for (const Triangle& t : tri_) {
+    const Eigen::Vector3d e1 = ref.nodes.col(t[1]) - ref.nodes.col(t[0]);
+    const Eigen::Vector3d e2 = ref.nodes.col(t[2]) - ref.nodes.col(t[0]);
+    const double g11 = e1.dot(e1), g12 = e1.dot(e2), g22 = e2.dot(e2);
+    const double det = g11 * g22 - g12 * g12;
+    if (!(det > 0.0)) throw std::invalid_argument("reference mesh has a degenerate triangle");
+    el_.push_back({g22 / det, -g12 / det, g11 / det, 1.0 / det, 0.5 * std::sqrt(det)});
+    area0_.push_back(0.5 * std::sqrt(det));
+  }
+}
+
+template <class Law>
+double Elasticity::accumulate(const Law& law, const Points& x, Points* f) const {
+  double energy = 0.0;
+  for (std::size_t k = 0; k < tri_.size(); ++k) {
+    const Triangle& t = tri_[k];
+    const Element& m = el_[k];
+    const Eigen::Vector3d x0 = x.col(t[0]);
+    const Eigen::Vector3d e1 = x.col(t[1]) - x0, e2 = x.col(t[2]) - x0;
+    const double g11 = e1.dot(e1), g12 = e1.dot(e2), g22 = e2.dot(e2);
+    const double I1 = m.m11 * g11 + 2.0 * m.m12 * g12 + m.m22 * g22 - 2.0;
+    const double I2 = (g11 * g22 - g12 * g12) * m.inv_det - 1.0;
+    const LawValue w = evaluate(law, I1, I2);
+    energy += m.A0 * w.W;
+    if (!f) continue;
+    // dI1/de1 = 2 (m11 e1 + m12 e2), dI1/de2 = 2 (m12 e1 + m22 e2);
+    // d(det G)/de1 = 2 (g22 e1 - g12 e2), d(det G)/de2 = 2 (g11 e2 - g12 e1).
+    const double a = 2.0 * m.A0 * w.dW_dI1, b = 2.0 * m.A0 * w.dW_dI2 * m.inv_det;
+    const Eigen::Vector3d f1 = -(a * (m.m11 * e1 + m.m12 * e2) + b * (g22 * e1 - g12 * e2));
+    const Eigen::Vector3d f2 = -(a * (m.m12 * e1 + m.m22 * e2) + b * (g11 * e2 - g12 * e1));
+    f->col(t[1]) += f1;
+    f->col(t[2]) += f2;
+    f->col(t[0]) -= f1 + f2;
+  }
+  return energy;
+}
+
+double Elasticity::add_forces(const Points& x, Points& f) const {
+  return std::visit([&](const auto& law) { return accumulate(law, x, &f); }, law_);
+}
+
+double Elasticity::energy(const Points& x) const {
+  return std::visit([&](const auto& law) { return accumulate(law, x, nullptr); }, law_);
+}
+
+std::vector<std::array<double, 2>> Elasticity::principal_stretches(const Points& x) const {
+  std::vector<std::array<double, 2>> out(tri_.size());
+  for (std::size_t k = 0; k < tri_.size(); ++k) {
+    const Triangle& t = tri_[k];
+    const Element& m = el_[k];
+    const Eigen::Vector3d e1 = x.col(t[1]) - x.col(t[0]), e2 = x.col(t[2]) - x.col(t[0]);
+    const double g11 = e1.dot(e1), g12 = e1.dot(e2), g22 = e2.dot(e2);
+    const double tr = m.m11 * g11 + 2.0 * m.m12 * g12 + m.m22 * g22;  // lambda1^2 + lambda2^2
+    const double det = (g11 * g22 - g12 * g12) * m.inv_det;           // lambda1^2 lambda2^2
+    const double disc = std::sqrt(std::max(0.0, 0.25 * tr * tr - det));
+    out[k] = {std::sqrt(0.5 * tr + disc), std::sqrt(std::max(0.0, 0.5 * tr - disc))};
+  }
+  return out;
+}
+
+}  // namespace rbcx::membrane

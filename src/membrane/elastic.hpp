@@ -1,0 +1,83 @@
+#pragma once
+// In-plane elasticity of the membrane by flat triangular elements (Charrier et al. 1989;
+// Shrivastava & Tang 1993; seed section 2.2.2, eq. 6-7).
+//
+// Each triangle stays flat. With edge vectors e1 = x1 - x0, e2 = x2 - x0 and their Gram matrix
+// G = [e_i . e_j], and Gr the same for the reference triangle, the in-plane right Cauchy-Green
+// tensor has the invariants
+//   I1 = lambda1^2 + lambda2^2 - 2 = tr(Gr^-1 G) - 2,   I2 = lambda1^2 lambda2^2 - 1 = det G / det Gr - 1,
+// with no local frame or rotation needed. The element energy is A0 W(I1, I2) (the seed's V_e W
+// per unit thickness) and the nodal forces are its exact negative gradient. This is the seed's
+// eq. 7 (forces from dW/dlambda_i via the chain rule) written through the invariants, which stays
+// regular where lambda1 = lambda2, e.g. in the stress-free reference state.
+#include <array>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "membrane/mesh.hpp"
+
+namespace rbcx::membrane {
+
+// Skalak et al. 1973, seed eq. 6: W = Es/12 [ I1^2 + 2 I1 - 2 I2 + C I2^2 ].
+// Small-strain shear modulus Es/3, area modulus Es (1 + 2C)/3 (reference notes, section 0).
+struct Skalak {
+  double Es;  // the seed's membrane elasticity Es (energy per area)
+  double C;   // area-dilation coefficient (> 0)
+};
+
+// Neo-Hookean in the same Es = 3 Gs convention: W = Es/6 [ I1 + 2 + 1/(I2 + 1) - 3 ], whose
+// principal tension is T1 = Es / (3 l1 l2) (l1^2 - 1/(l1 l2)^2) (Ramanujan & Pozrikidis 1998).
+struct NeoHookean {
+  double Es;
+};
+
+// Adding a law: a struct here, an evaluate() overload and an entry in make_law().
+using ElasticLaw = std::variant<Skalak, NeoHookean>;
+
+// "skalak" | "neo-hookean"; C is used by Skalak only. Throws std::invalid_argument.
+ElasticLaw make_law(const std::string& name, double Es, double C);
+const char* law_name(const ElasticLaw& law);
+
+// W and its partial derivatives with respect to I1 and I2.
+struct LawValue {
+  double W, dW_dI1, dW_dI2;
+};
+inline LawValue evaluate(const Skalak& p, double I1, double I2) {
+  const double k = p.Es / 12.0;
+  return {k * (I1 * I1 + 2.0 * I1 - 2.0 * I2 + p.C * I2 * I2), k * (2.0 * I1 + 2.0), k * (-2.0 + 2.0 * p.C * I2)};
+}
+inline LawValue evaluate(const NeoHookean& p, double I1, double I2) {
+  const double k = p.Es / 6.0, J2 = I2 + 1.0;
+  return {k * (I1 - 1.0 + 1.0 / J2), k, -k / (J2 * J2)};
+}
+
+class Elasticity {
+ public:
+  Elasticity(const Mesh& reference, const ElasticLaw& law);
+
+  // Adds the elastic nodal forces to f (3 x Nn) and returns the elastic energy.
+  double add_forces(const Points& x, Points& f) const;
+  double energy(const Points& x) const;
+  // Principal stretches (lambda1 >= lambda2) of every triangle, for tensions and diagnostics.
+  std::vector<std::array<double, 2>> principal_stretches(const Points& x) const;
+  // Reference area of every triangle.
+  const std::vector<double>& reference_areas() const { return area0_; }
+  const ElasticLaw& law() const { return law_; }
+
+ private:
+  struct Element {
+    double m11, m12, m22;  // inverse reference Gram matrix Gr^-1
+    double inv_det;        // 1 / det Gr = 1 / (2 A0)^2
+    double A0;
+  };
+  template <class Law>
+  double accumulate(const Law& law, const Points& x, Points* f) const;
+
+  std::vector<Triangle> tri_;
+  std::vector<Element> el_;
+  std::vector<double> area0_;
+  ElasticLaw law_;
+};
+
+}  // namespace rbcx::membrane

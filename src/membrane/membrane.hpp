@@ -1,0 +1,47 @@
+#pragma once
+// The membrane's mechanics, assembled once from its parameters: a term whose modulus is zero is
+// not built and costs nothing per step (the project's "absent effect is an absent step").
+#include <optional>
+
+#include "membrane/bending.hpp"
+#include "membrane/elastic.hpp"
+#include "membrane/penalties.hpp"
+
+namespace rbcx::membrane {
+
+struct MembraneParams {
+  ElasticLaw law = Skalak{1.0, 1.0};
+  double kappa = 0.0;  // Helfrich bending modulus (energy); 0 = no bending term
+  BendingReference bending_reference = BendingReference::shape;
+  double k_area = 0.0;        // global area penalty (energy / area); 0 = off
+  double k_local_area = 0.0;  // per-triangle area penalty (energy / area); 0 = off
+  double k_volume = 0.0;      // volume penalty (energy / volume); 0 = off
+};
+
+// Energy per term, so diagnostics can show the budget.
+struct EnergyBudget {
+  double elastic = 0.0, bending = 0.0, area = 0.0, volume = 0.0;
+  double total() const { return elastic + bending + area + volume; }
+};
+
+class Membrane {
+ public:
+  Membrane(const Mesh& reference, const MembraneParams& p);
+
+  // Overwrites f (resized to 3 x Nn) with the total nodal force; returns the energy per term.
+  EnergyBudget forces(const Points& x, Points& f) const;
+  EnergyBudget energy(const Points& x) const;
+
+  const Elasticity& elasticity() const { return elastic_; }
+  const Bending* bending() const { return bending_ ? &*bending_ : nullptr; }
+  bool has_area_penalty() const { return area_.has_value(); }
+  bool has_volume_penalty() const { return volume_.has_value(); }
+
+ private:
+  Elasticity elastic_;
+  std::optional<Bending> bending_;
+  std::optional<AreaPenalty> area_;
+  std::optional<VolumePenalty> volume_;
+};
+
+}  // namespace rbcx::membrane

@@ -1,0 +1,85 @@
+// Area and volume penalties, and the assembled membrane with its energy budget.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "fd.hpp"
+#include "membrane/membrane.hpp"
+#include "membrane/shapes.hpp"
+
+using namespace rbcx::membrane;
+using namespace rbcx::membrane::testing;
+
+namespace {
+Cell rbc() {
+  CellSpec s;
+  s.level = 3;
+  s.theta0_deg = 10.0;
+  return make_cell(s);
+}
+}  // namespace
+
+TEST(Penalties, ForcesAreMinusTheEnergyGradient) {
+  const Cell c = rbc();
+  const Points x = perturbed(c.mesh.nodes, 0.02);
+  const AreaPenalty global(c.mesh, 3.0, 0.0), local(c.mesh, 0.0, 2.0);
+  const VolumePenalty vol(c.mesh, 5.0);
+  auto check = [&](auto&& energy, auto&& add) {
+    Points f = Points::Zero(3, c.mesh.size());
+    add(f);
+    EXPECT_GT(f.norm(), 0.0);
+    EXPECT_LT(relative_error(f, fd_forces(x, energy, 1e-6)), 1e-5);
+  };
+  check([&](const Points& y) { return global.global_energy(y); }, [&](Points& f) { global.add_forces(x, f); });
+  check([&](const Points& y) { return local.local_energy(y); }, [&](Points& f) { local.add_forces(x, f); });
+  check([&](const Points& y) { return vol.energy(y); }, [&](Points& f) { vol.add_forces(x, f); });
+}
+
+TEST(Penalties, ZeroInTheReferenceShape) {
+  const Cell c = rbc();
+  Points f = Points::Zero(3, c.mesh.size());
+  EXPECT_EQ(AreaPenalty(c.mesh, 3.0, 2.0).add_forces(c.mesh.nodes, f), 0.0);
+  EXPECT_EQ(VolumePenalty(c.mesh, 5.0).add_forces(c.mesh.nodes, f), 0.0);
+  EXPECT_LT(f.cwiseAbs().maxCoeff(), 1e-15);
+}
+
+TEST(Membrane, AllTermsTogetherMatchTheGradientAndReportEachEnergy) {
+  const Cell c = rbc();
+  MembraneParams p;
+  p.law = Skalak{1.0, 10.0};
+  p.kappa = 0.01;
+  p.k_area = 2.0;
+  p.k_local_area = 1.0;
+  p.k_volume = 4.0;
+  const Membrane m(c.mesh, p);
+  const Points x = perturbed(c.mesh.nodes, 0.02, 5);
+  Points f;
+  const EnergyBudget e = m.forces(x, f);
+  EXPECT_GT(e.elastic, 0.0);
+  EXPECT_GT(e.bending, 0.0);
+  EXPECT_GT(e.area, 0.0);
+  EXPECT_GT(e.volume, 0.0);
+  EXPECT_NEAR(m.energy(x).total(), e.total(), 1e-14);
+  EXPECT_LT(relative_error(f, fd_forces(x, [&](const Points& y) { return m.energy(y).total(); }, 1e-6)), 1e-5);
+  // Net force and torque of the whole membrane vanish.
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();
+  for (int i = 0; i < c.mesh.size(); ++i) torque += Eigen::Vector3d(x.col(i)).cross(Eigen::Vector3d(f.col(i)));
+  EXPECT_LT(f.rowwise().sum().norm(), 1e-12 * f.norm());
+  EXPECT_LT(torque.norm(), 1e-12 * f.norm());
+}
+
+TEST(Membrane, TermsWithZeroModulusAreNotBuilt) {
+  const Cell c = rbc();
+  MembraneParams p;
+  const Membrane bare(c.mesh, p);
+  EXPECT_EQ(bare.bending(), nullptr);
+  EXPECT_FALSE(bare.has_area_penalty());
+  EXPECT_FALSE(bare.has_volume_penalty());
+  p.kappa = 0.1;
+  p.k_volume = 1.0;
+  const Membrane more(c.mesh, p);
+  EXPECT_NE(more.bending(), nullptr);
+  EXPECT_TRUE(more.has_volume_penalty());
+  EXPECT_FALSE(more.has_area_penalty());
+}
