@@ -33,7 +33,7 @@ Bending::Bending(const Mesh& ref, double kappa, BendingReference mode)
     const double theta0 = mode == BendingReference::shape
                               ? dihedral_angle(ref.nodes.col(a), ref.nodes.col(b), ref.nodes.col(c), ref.nodes.col(d))
                               : 0.0;
-    hinges_.push_back({a, b, c, d, theta0});
+    hinges_.push_back({a, b, c, d, std::cos(theta0), std::sin(theta0)});
   }
 }
 
@@ -44,17 +44,22 @@ double Bending::accumulate(const Points& x, Points* f) const {
     const Eigen::Vector3d e = b - a;
     const Eigen::Vector3d n1 = e.cross(c - a), n2 = (a - b).cross(d - b);
     const double len = e.norm();
-    const double theta = std::atan2(n1.cross(n2).dot(e) / len, n1.dot(n2));
-    energy += kb_ * (1.0 - std::cos(theta - h.theta0));
+    const Eigen::Vector3d eh = e / len;
+    // cos and sin of theta straight from the normals; theta - theta0 by the angle-difference
+    // identities, so no trigonometric call per hinge.
+    const double n1n2 = std::sqrt(n1.squaredNorm() * n2.squaredNorm());
+    const double cos_t = n1.dot(n2) / n1n2, sin_t = n1.cross(n2).dot(eh) / n1n2;
+    const double cos_d = cos_t * h.cos0 + sin_t * h.sin0;  // cos(theta - theta0)
+    const double sin_d = sin_t * h.cos0 - cos_t * h.sin0;  // sin(theta - theta0)
+    energy += kb_ * (1.0 - cos_d);
     if (!f) continue;
     // Gradient of theta (Bridson, Marino & Fedkiw 2003, with theta > 0 convex): the wings move
     // along their triangle's normal, the edge ends share the rest so the sum vanishes.
     const Eigen::Vector3d u1 = n1 / n1.squaredNorm(), u2 = n2 / n2.squaredNorm();
-    const Eigen::Vector3d eh = e / len;
     const Eigen::Vector3d dc = -len * u1, dd = -len * u2;
     const Eigen::Vector3d da = -((c - b).dot(eh) * u1 + (d - b).dot(eh) * u2);
     const Eigen::Vector3d db = (c - a).dot(eh) * u1 + (d - a).dot(eh) * u2;
-    const double s = -kb_ * std::sin(theta - h.theta0);  // -dE/dtheta
+    const double s = -kb_ * sin_d;  // -dE/dtheta
     f->col(h.a) += s * da;
     f->col(h.b) += s * db;
     f->col(h.c) += s * dc;

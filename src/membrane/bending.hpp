@@ -36,7 +36,7 @@ class Bending {
   struct Hinge {
     int a, b;     // the edge
     int c, d;     // wings: triangle (a, b, c) and triangle (b, a, d), both counter-clockwise
-    double theta0;
+    double cos0, sin0;  // of the reference angle theta0
   };
   double accumulate(const Points& x, Points* f) const;
 

@@ -44,7 +44,8 @@ TEST(Bending, ZeroInTheReferenceShapeNoNetForceOrTorqueRigidInvariance) {
   const Cell c = rbc(3);
   const Bending shape(c.mesh, 0.05, BendingReference::shape);
   Points f = Points::Zero(3, c.mesh.size());
-  EXPECT_NEAR(shape.add_forces(c.mesh.nodes, f), 0.0, 1e-15);
+  // Zero up to the roundoff of 1 - cos(theta - theta0) summed over 1920 hinges.
+  EXPECT_NEAR(shape.add_forces(c.mesh.nodes, f), 0.0, 1e-13);
   EXPECT_LT(f.cwiseAbs().maxCoeff(), 1e-14);
 
   const Points x = perturbed(c.mesh.nodes, 0.05, 3);
