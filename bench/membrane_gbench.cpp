@@ -49,9 +49,9 @@ void BM_AllTerms(benchmark::State& st) {
     return p;
   });
 }
-BENCHMARK(BM_Skalak)->DenseRange(3, 5);
-BENCHMARK(BM_SkalakBending)->DenseRange(3, 5);
-BENCHMARK(BM_AllTerms)->DenseRange(3, 5);
+BENCHMARK(BM_Skalak)->DenseRange(3, 5)->UseRealTime();
+BENCHMARK(BM_SkalakBending)->DenseRange(3, 5)->UseRealTime();
+BENCHMARK(BM_AllTerms)->DenseRange(3, 5)->UseRealTime();
 }  // namespace
 
 BENCHMARK_MAIN();

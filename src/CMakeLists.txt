@@ -26,13 +26,14 @@ rbcx_target_defaults(rbcx_lattice)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 add_library(rbcx_membrane STATIC
   membrane/mesh.cpp
+  membrane/gather.cpp
   membrane/shapes.cpp
   membrane/elastic.cpp
   membrane/bending.cpp
   membrane/penalties.cpp
   membrane/membrane.cpp)
 target_include_directories(rbcx_membrane PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rbcx_membrane PUBLIC Eigen3::Eigen)
+target_link_libraries(rbcx_membrane PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 rbcx_target_defaults(rbcx_membrane)
 
 # Measurements shared by `rbcx bench` and the Google Benchmark targets.

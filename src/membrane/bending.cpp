@@ -35,36 +35,46 @@ Bending::Bending(const Mesh& ref, double kappa, BendingReference mode)
                               : 0.0;
     hinges_.push_back({a, b, c, d, std::cos(theta0), std::sin(theta0)});
   }
+  std::vector<int> corners;
+  corners.reserve(4 * hinges_.size());
+  for (const Hinge& h : hinges_) corners.insert(corners.end(), {h.a, h.b, h.c, h.d});
+  gather_ = NodeGather(ref.size(), corners);
+  contrib_.resize(3, static_cast<Eigen::Index>(corners.size()));
+  energy_.resize(hinges_.size());
 }
 
 double Bending::accumulate(const Points& x, Points* f) const {
-  double energy = 0.0;
-  for (const Hinge& h : hinges_) {
+  const int nh = static_cast<int>(hinges_.size());
+#pragma omp parallel for schedule(static) if (nh > parallel_threshold)
+  for (int k = 0; k < nh; ++k) {
+    const Hinge& h = hinges_[k];
     const Eigen::Vector3d a = x.col(h.a), b = x.col(h.b), c = x.col(h.c), d = x.col(h.d);
     const Eigen::Vector3d e = b - a;
     const Eigen::Vector3d n1 = e.cross(c - a), n2 = (a - b).cross(d - b);
-    const double len = e.norm();
-    const Eigen::Vector3d eh = e / len;
+    const double len2 = e.squaredNorm(), inv_len = 1.0 / std::sqrt(len2);
+    const Eigen::Vector3d eh = e * inv_len;
     // cos and sin of theta straight from the normals; theta - theta0 by the angle-difference
-    // identities, so no trigonometric call per hinge.
-    const double n1n2 = std::sqrt(n1.squaredNorm() * n2.squaredNorm());
-    const double cos_t = n1.dot(n2) / n1n2, sin_t = n1.cross(n2).dot(eh) / n1n2;
+    // identities, so no trigonometric call per hinge (and three divisions in all).
+    const double inv1 = 1.0 / n1.squaredNorm(), inv2 = 1.0 / n2.squaredNorm();
+    const double inv12 = std::sqrt(inv1 * inv2);
+    const double cos_t = n1.dot(n2) * inv12, sin_t = n1.cross(n2).dot(eh) * inv12;
     const double cos_d = cos_t * h.cos0 + sin_t * h.sin0;  // cos(theta - theta0)
     const double sin_d = sin_t * h.cos0 - cos_t * h.sin0;  // sin(theta - theta0)
-    energy += kb_ * (1.0 - cos_d);
+    energy_[k] = kb_ * (1.0 - cos_d);
     if (!f) continue;
     // Gradient of theta (Bridson, Marino & Fedkiw 2003, with theta > 0 convex): the wings move
     // along their triangle's normal, the edge ends share the rest so the sum vanishes.
-    const Eigen::Vector3d u1 = n1 / n1.squaredNorm(), u2 = n2 / n2.squaredNorm();
-    const Eigen::Vector3d dc = -len * u1, dd = -len * u2;
-    const Eigen::Vector3d da = -((c - b).dot(eh) * u1 + (d - b).dot(eh) * u2);
-    const Eigen::Vector3d db = (c - a).dot(eh) * u1 + (d - a).dot(eh) * u2;
+    const Eigen::Vector3d u1 = n1 * inv1, u2 = n2 * inv2;
+    const double len = len2 * inv_len;
     const double s = -kb_ * sin_d;  // -dE/dtheta
-    f->col(h.a) += s * da;
-    f->col(h.b) += s * db;
-    f->col(h.c) += s * dc;
-    f->col(h.d) += s * dd;
+    contrib_.col(4 * k) = -s * ((c - b).dot(eh) * u1 + (d - b).dot(eh) * u2);
+    contrib_.col(4 * k + 1) = s * ((c - a).dot(eh) * u1 + (d - a).dot(eh) * u2);
+    contrib_.col(4 * k + 2) = -s * len * u1;
+    contrib_.col(4 * k + 3) = -s * len * u2;
   }
+  if (f) gather_.add(contrib_, *f);
+  double energy = 0.0;
+  for (double e : energy_) energy += e;
   return energy;
 }
 

@@ -11,6 +11,7 @@
 // Gaussian-curvature term that produces no force.
 #include <vector>
 
+#include "membrane/gather.hpp"
 #include "membrane/mesh.hpp"
 
 namespace rbcx::membrane {
@@ -24,7 +25,9 @@ class Bending {
  public:
   Bending(const Mesh& reference, double kappa, BendingReference ref);
 
-  double add_forces(const Points& x, Points& f) const;  // adds forces, returns energy
+  // Adds forces, returns energy; parallel over hinges with thread-count independent results,
+  // not for concurrent calls on one object.
+  double add_forces(const Points& x, Points& f) const;
   double energy(const Points& x) const;
   // Discrete mean curvature H_i = (1 / 4 A_i) sum over edges at i of theta_e |e| (Steiner's
   // formula shared between the edge's two ends; A_i = one third of the adjacent triangle areas).
@@ -42,6 +45,9 @@ class Bending {
 
   std::vector<Hinge> hinges_;
   std::vector<Triangle> tri_;
+  NodeGather gather_;
+  mutable Points contrib_;               // 3 x (4 hinges) corner forces
+  mutable std::vector<double> energy_;  // per hinge
   double kb_;
 };
 

@@ -23,6 +23,12 @@ const char* law_name(const ElasticLaw& law) {
 }
 
 Elasticity::Elasticity(const Mesh& ref, const ElasticLaw& law) : tri_(ref.triangles), law_(law) {
+  std::vector<int> corners;
+  corners.reserve(3 * tri_.size());
+  for (const Triangle& t : tri_) corners.insert(corners.end(), t.begin(), t.end());
+  gather_ = NodeGather(ref.size(), corners);
+  contrib_.resize(3, static_cast<Eigen::Index>(corners.size()));
+  energy_.resize(tri_.size());
   el_.reserve(tri_.size());
   area0_.reserve(tri_.size());
   for (const Triangle& t : tri_) {
@@ -38,8 +44,9 @@ Elasticity::Elasticity(const Mesh& ref, const ElasticLaw& law) : tri_(ref.triang
 
 template <class Law>
 double Elasticity::accumulate(const Law& law, const Points& x, Points* f) const {
-  double energy = 0.0;
-  for (std::size_t k = 0; k < tri_.size(); ++k) {
+  const int nt = static_cast<int>(tri_.size());
+#pragma omp parallel for schedule(static) if (nt > parallel_threshold)
+  for (int k = 0; k < nt; ++k) {
     const Triangle& t = tri_[k];
     const Element& m = el_[k];
     const Eigen::Vector3d x0 = x.col(t[0]);
@@ -48,17 +55,20 @@ double Elasticity::accumulate(const Law& law, const Points& x, Points* f) const 
     const double I1 = m.m11 * g11 + 2.0 * m.m12 * g12 + m.m22 * g22 - 2.0;
     const double I2 = (g11 * g22 - g12 * g12) * m.inv_det - 1.0;
     const LawValue w = evaluate(law, I1, I2);
-    energy += m.A0 * w.W;
+    energy_[k] = m.A0 * w.W;
     if (!f) continue;
     // dI1/de1 = 2 (m11 e1 + m12 e2), dI1/de2 = 2 (m12 e1 + m22 e2);
     // d(det G)/de1 = 2 (g22 e1 - g12 e2), d(det G)/de2 = 2 (g11 e2 - g12 e1).
     const double a = 2.0 * m.A0 * w.dW_dI1, b = 2.0 * m.A0 * w.dW_dI2 * m.inv_det;
     const Eigen::Vector3d f1 = -(a * (m.m11 * e1 + m.m12 * e2) + b * (g22 * e1 - g12 * e2));
     const Eigen::Vector3d f2 = -(a * (m.m12 * e1 + m.m22 * e2) + b * (g11 * e2 - g12 * e1));
-    f->col(t[1]) += f1;
-    f->col(t[2]) += f2;
-    f->col(t[0]) -= f1 + f2;
+    contrib_.col(3 * k) = -(f1 + f2);
+    contrib_.col(3 * k + 1) = f1;
+    contrib_.col(3 * k + 2) = f2;
   }
+  if (f) gather_.add(contrib_, *f);
+  double energy = 0.0;
+  for (double e : energy_) energy += e;  // in order: the same sum for any thread count
   return energy;
 }
 

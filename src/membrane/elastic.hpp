@@ -15,6 +15,7 @@
 #include <variant>
 #include <vector>
 
+#include "membrane/gather.hpp"
 #include "membrane/mesh.hpp"
 
 namespace rbcx::membrane {
@@ -56,7 +57,9 @@ class Elasticity {
  public:
   Elasticity(const Mesh& reference, const ElasticLaw& law);
 
-  // Adds the elastic nodal forces to f (3 x Nn) and returns the elastic energy.
+  // Adds the elastic nodal forces to f (3 x Nn) and returns the elastic energy. Parallel over
+  // triangles (OpenMP) with results independent of the thread count; not for concurrent calls
+  // on one object (it keeps scratch space).
   double add_forces(const Points& x, Points& f) const;
   double energy(const Points& x) const;
   // Principal stretches (lambda1 >= lambda2) of every triangle, for tensions and diagnostics.
@@ -75,6 +78,9 @@ class Elasticity {
   double accumulate(const Law& law, const Points& x, Points* f) const;
 
   std::vector<Triangle> tri_;
+  NodeGather gather_;
+  mutable Points contrib_;               // 3 x (3 Nt) corner forces
+  mutable std::vector<double> energy_;  // per triangle
   std::vector<Element> el_;
   std::vector<double> area0_;
   ElasticLaw law_;
