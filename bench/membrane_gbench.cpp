@@ -1,4 +1,5 @@
 // Membrane force evaluation per term, in nanoseconds per node, at the levels a run uses.
+// OMP_NUM_THREADS sets the thread count (results do not depend on it).
 #include <benchmark/benchmark.h>
 
 #include "membrane/membrane.hpp"
@@ -7,50 +8,69 @@
 namespace {
 using namespace rbcx::membrane;
 
-Points deformed(const Cell& c) {
-  Points x = c.mesh.nodes;
-  x.row(0) += 0.1 * x.row(1);  // a sheared cell
-  return x;
-}
+// A level-L biconcave cell, sheared a little so every term has work to do.
+struct Fixture {
+  Cell cell;
+  Points x;
+  explicit Fixture(int level) {
+    CellSpec s;
+    s.level = level;
+    cell = make_cell(s);
+    x = cell.mesh.nodes;
+    x.row(0) += 0.1 * x.row(1);
+  }
+};
 
-template <class Setup>
-void run(benchmark::State& state, Setup&& setup) {
-  CellSpec s;
-  s.level = static_cast<int>(state.range(0));
-  const Cell c = make_cell(s);
-  const Points x = deformed(c);
-  MembraneParams p = setup();
-  const Membrane m(c.mesh, p);
-  Points f;
+template <class Term>
+void run(benchmark::State& state, const Fixture& fx, const Term& term) {
+  Points f = Points::Zero(3, fx.cell.mesh.size());
   for (auto _ : state) {
-    EnergyBudget e = m.forces(x, f);
+    double e = term.add_forces(fx.x, f);
     benchmark::DoNotOptimize(e);
   }
-  state.counters["ns_per_node"] =
-      benchmark::Counter(static_cast<double>(c.mesh.size()) * state.iterations() * 1e-9,
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_node"] = benchmark::Counter(static_cast<double>(fx.cell.mesh.size()) * state.iterations() * 1e-9,
+                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-void BM_Skalak(benchmark::State& st) { run(st, [] { return MembraneParams{Skalak{1.0, 10.0}}; }); }
-void BM_SkalakBending(benchmark::State& st) {
-  run(st, [] {
-    MembraneParams p{Skalak{1.0, 10.0}};
-    p.kappa = 0.01;
-    return p;
-  });
+void BM_Skalak(benchmark::State& st) {
+  const Fixture fx(static_cast<int>(st.range(0)));
+  run(st, fx, Elasticity(fx.cell.mesh, Skalak{1.0, 10.0}));
 }
+void BM_NeoHookean(benchmark::State& st) {
+  const Fixture fx(static_cast<int>(st.range(0)));
+  run(st, fx, Elasticity(fx.cell.mesh, NeoHookean{1.0}));
+}
+void BM_Bending(benchmark::State& st) {
+  const Fixture fx(static_cast<int>(st.range(0)));
+  run(st, fx, Bending(fx.cell.mesh, 0.01, BendingReference::shape));
+}
+void BM_AreaGlobalAndLocal(benchmark::State& st) {
+  const Fixture fx(static_cast<int>(st.range(0)));
+  run(st, fx, AreaPenalty(fx.cell.mesh, 1.0, 1.0));
+}
+void BM_Volume(benchmark::State& st) {
+  const Fixture fx(static_cast<int>(st.range(0)));
+  run(st, fx, VolumePenalty(fx.cell.mesh, 1.0));
+}
+// Everything at once through Membrane::forces, as a coupled step calls it.
+struct AllTerms {
+  Membrane m;
+  mutable Points f;
+  double add_forces(const Points& x, Points&) const { return m.forces(x, f).total(); }
+};
 void BM_AllTerms(benchmark::State& st) {
-  run(st, [] {
-    MembraneParams p{Skalak{1.0, 10.0}};
-    p.kappa = 0.01;
-    p.k_area = 1.0;
-    p.k_local_area = 1.0;
-    p.k_volume = 1.0;
-    return p;
-  });
+  const Fixture fx(static_cast<int>(st.range(0)));
+  MembraneParams p{Skalak{1.0, 10.0}};
+  p.kappa = 0.01;
+  p.k_area = p.k_local_area = p.k_volume = 1.0;
+  run(st, fx, AllTerms{Membrane(fx.cell.mesh, p), Points()});
 }
+
 BENCHMARK(BM_Skalak)->DenseRange(3, 5)->UseRealTime();
-BENCHMARK(BM_SkalakBending)->DenseRange(3, 5)->UseRealTime();
+BENCHMARK(BM_NeoHookean)->DenseRange(3, 5)->UseRealTime();
+BENCHMARK(BM_Bending)->DenseRange(3, 5)->UseRealTime();
+BENCHMARK(BM_AreaGlobalAndLocal)->DenseRange(3, 5)->UseRealTime();
+BENCHMARK(BM_Volume)->DenseRange(3, 5)->UseRealTime();
 BENCHMARK(BM_AllTerms)->DenseRange(3, 5)->UseRealTime();
 }  // namespace
 

@@ -43,34 +43,56 @@ Bending::Bending(const Mesh& ref, double kappa, BendingReference mode)
   energy_.resize(hinges_.size());
 }
 
+namespace {
+// Plain 3-vectors for the hinge loop: Eigen's fixed-size 3-vectors cost more here than they
+// help (odd size, unaligned columns).
+struct V3 {
+  double x, y, z;
+};
+inline V3 operator-(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline V3 operator*(double s, V3 a) { return {s * a.x, s * a.y, s * a.z}; }
+inline V3 operator+(V3 a, V3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline double dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline V3 cross(V3 a, V3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+inline V3 load(const double* p, int i) { return {p[3 * i], p[3 * i + 1], p[3 * i + 2]}; }
+inline void store(double* p, int i, V3 v) {
+  p[3 * i] = v.x;
+  p[3 * i + 1] = v.y;
+  p[3 * i + 2] = v.z;
+}
+}  // namespace
+
 double Bending::accumulate(const Points& x, Points* f) const {
   const int nh = static_cast<int>(hinges_.size());
+  const double* X = x.data();
+  double* C = contrib_.data();
 #pragma omp parallel for schedule(static) if (nh > parallel_threshold)
   for (int k = 0; k < nh; ++k) {
     const Hinge& h = hinges_[k];
-    const Eigen::Vector3d a = x.col(h.a), b = x.col(h.b), c = x.col(h.c), d = x.col(h.d);
-    const Eigen::Vector3d e = b - a;
-    const Eigen::Vector3d n1 = e.cross(c - a), n2 = (a - b).cross(d - b);
-    const double len2 = e.squaredNorm(), inv_len = 1.0 / std::sqrt(len2);
-    const Eigen::Vector3d eh = e * inv_len;
+    const V3 a = load(X, h.a), b = load(X, h.b), c = load(X, h.c), d = load(X, h.d);
+    const V3 e = b - a;
+    const V3 n1 = cross(e, c - a), n2 = cross(a - b, d - b);
+    const double len2 = dot(e, e), inv_len = 1.0 / std::sqrt(len2);
     // cos and sin of theta straight from the normals; theta - theta0 by the angle-difference
-    // identities, so no trigonometric call per hinge (and three divisions in all).
-    const double inv1 = 1.0 / n1.squaredNorm(), inv2 = 1.0 / n2.squaredNorm();
+    // identities, so no trigonometric call per hinge.
+    const double inv1 = 1.0 / dot(n1, n1), inv2 = 1.0 / dot(n2, n2);
     const double inv12 = std::sqrt(inv1 * inv2);
-    const double cos_t = n1.dot(n2) * inv12, sin_t = n1.cross(n2).dot(eh) * inv12;
+    const double cos_t = dot(n1, n2) * inv12, sin_t = dot(cross(n1, n2), e) * inv_len * inv12;
     const double cos_d = cos_t * h.cos0 + sin_t * h.sin0;  // cos(theta - theta0)
     const double sin_d = sin_t * h.cos0 - cos_t * h.sin0;  // sin(theta - theta0)
     energy_[k] = kb_ * (1.0 - cos_d);
     if (!f) continue;
     // Gradient of theta (Bridson, Marino & Fedkiw 2003, with theta > 0 convex): the wings move
     // along their triangle's normal, the edge ends share the rest so the sum vanishes.
-    const Eigen::Vector3d u1 = n1 * inv1, u2 = n2 * inv2;
-    const double len = len2 * inv_len;
     const double s = -kb_ * sin_d;  // -dE/dtheta
-    contrib_.col(4 * k) = -s * ((c - b).dot(eh) * u1 + (d - b).dot(eh) * u2);
-    contrib_.col(4 * k + 1) = s * ((c - a).dot(eh) * u1 + (d - a).dot(eh) * u2);
-    contrib_.col(4 * k + 2) = -s * len * u1;
-    contrib_.col(4 * k + 3) = -s * len * u2;
+    const V3 u1 = (s * inv1) * n1, u2 = (s * inv2) * n2;
+    const double len = len2 * inv_len;
+    const double ca = dot(c - a, e) * inv_len, da = dot(d - a, e) * inv_len;
+    const double cb = len - ca, db = len - da;  // (c - b).e/|e| = (c - a).e/|e| - |e|
+    store(C, 4 * k, cb * u1 + db * u2);
+    store(C, 4 * k + 1, ca * u1 + da * u2);
+    store(C, 4 * k + 2, (-len) * u1);
+    store(C, 4 * k + 3, (-len) * u2);
   }
   if (f) gather_.add(contrib_, *f);
   double energy = 0.0;
