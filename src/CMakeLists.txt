@@ -36,6 +36,23 @@ target_include_directories(rbcx_membrane PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rbcx_membrane PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 rbcx_target_defaults(rbcx_membrane)
 
+# Immersed-boundary coupling between membrane nodes and the lattice.
+add_library(rbcx_coupling STATIC
+  coupling/delta.cpp
+  coupling/ib.cpp)
+target_include_directories(rbcx_coupling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rbcx_coupling PUBLIC rbcx_lattice rbcx_membrane)
+rbcx_target_defaults(rbcx_coupling)
+
+# The coupled simulation: units, time loop, diagnostics. No files, no rendering.
+add_library(rbcx_sim STATIC
+  sim/units.cpp
+  sim/diagnostics.cpp
+  sim/simulation.cpp)
+target_include_directories(rbcx_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rbcx_sim PUBLIC rbcx_coupling)
+rbcx_target_defaults(rbcx_sim)
+
 # Measurements shared by `rbcx bench` and the Google Benchmark targets.
 add_library(rbcx_perf STATIC
   bench/stream.cpp

@@ -30,3 +30,10 @@ rbcx_test(test_membrane_fast fast
   membrane/test_elastic.cpp
   membrane/test_bending.cpp
   membrane/test_penalties.cpp)
+
+set(RBCX_TEST_LIBS rbcx_sim)
+rbcx_test(test_coupling_fast fast
+  coupling/test_ib.cpp
+  sim/test_units_diagnostics.cpp)
+rbcx_test(test_sim_validation validation
+  sim/test_capsule.cpp)

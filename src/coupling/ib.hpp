@@ -1,0 +1,37 @@
+#pragma once
+// Immersed-boundary transfer between membrane nodes and the lattice (seed eq. 8-11).
+// Positions are in lattice coordinates: cell (i, j, k) is centred at (i, j, k). x and z are
+// periodic (and y too when the lattice has no walls); with walls, kernel weights that would fall
+// beyond them are dropped (a node that close to a wall is flagged by the run's checks first).
+#include <vector>
+
+#include "coupling/delta.hpp"
+#include "lattice/lattice.hpp"
+#include "membrane/mesh.hpp"
+
+namespace rbcx::coupling {
+
+using membrane::Points;
+
+// Spreads nodal forces F (3 x Nn, force per node) into the lattice's force-density field
+// (seed eq. 8: f(x) = sum_s F_s delta(x - X_s), dx = 1). Remembers where it wrote, so the next
+// call clears only those cells instead of the whole field.
+template <class T>
+class Spreader {
+ public:
+  explicit Spreader(Kernel k) : kernel_(k) {}
+  void spread(const Points& X, const Points& F, lattice::Lattice<T>& lat);
+  Kernel kernel() const { return kernel_; }
+
+ private:
+  Kernel kernel_;
+  std::vector<std::size_t> touched_;  // cells written by the last spread
+};
+
+// Interpolates the lattice velocity (the Guo velocity, including the half-force shift of the
+// force field currently in the lattice; reference notes 6.6) to the nodes: seed eq. 11.
+// The velocity of the cells around the membrane is computed once into a block, then weighted.
+template <class T>
+void interpolate(const lattice::Lattice<T>& lat, const Points& X, Kernel k, Points& U);
+
+}  // namespace rbcx::coupling

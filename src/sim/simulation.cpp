@@ -1,0 +1,76 @@
+#include "sim/simulation.hpp"
+
+#include <cmath>
+
+namespace rbcx::sim {
+
+namespace {
+membrane::Cell build_cell(const RunSetup& s) {
+  membrane::CellSpec spec = s.cell;
+  spec.radius = s.flow.radius;
+  return membrane::make_cell(spec);
+}
+
+membrane::MembraneParams membrane_params(const RunSetup& s, const LatticeUnits& u) {
+  membrane::MembraneParams p;
+  p.law = membrane::make_law(s.law, u.Es, s.C);
+  p.kappa = u.kappa;
+  return p;
+}
+
+lattice::Params lattice_params(const RunSetup& s, const LatticeUnits& u) {
+  lattice::Params p;
+  p.nx = p.ny = p.nz = u.n;
+  p.tau = u.tau;
+  p.collision = s.collision;
+  p.wall_speed = u.wall_speed;
+  p.force_field = true;
+  p.threads = s.threads;
+  return p;
+}
+}  // namespace
+
+Simulation::Simulation(const RunSetup& s)
+    : setup_(s),
+      units_(derive(s.flow)),
+      cell_(build_cell(s)),
+      membrane_(cell_.mesh, membrane_params(s, units_)),
+      lat_(lattice_params(s, units_)),
+      spreader_(s.kernel) {
+  lat_.init_shear();
+  // The cell sits at the box centre, which is where u = gammadot y is zero.
+  const double c = 0.5 * (units_.n - 1);
+  X_ = cell_.mesh.nodes.colwise() + Eigen::Vector3d(c, c, c);
+  V0_ = membrane::volume(cell_.mesh.nodes, cell_.mesh.triangles);
+  A0_ = membrane::area(cell_.mesh.nodes, cell_.mesh.triangles);
+}
+
+void Simulation::step() {
+  // The reference shape is centred at the origin; the membrane law only sees differences, so
+  // the positions can be passed as they are.
+  membrane_.forces(X_, F_);
+  spreader_.spread(X_, F_, lat_);
+  coupling::interpolate(lat_, X_, setup_.kernel, U_);
+  X_ += U_;
+  lat_.step();
+}
+
+void Simulation::run_to(double t) {
+  const long target = static_cast<long>(std::ceil(t / units_.gammadot - 1e-9));
+  while (lat_.steps() < target) step();
+}
+
+Diagnostics Simulation::diagnostics() const {
+  Diagnostics d;
+  d.t_star = t_star();
+  const Eigen::Vector3d centroid = X_.rowwise().mean();
+  d.section = shear_plane_section(X_, cell_.mesh.triangles, centroid.z());
+  d.marker_angle_deg = angle_deg(X_(0, cell_.marker), X_(1, cell_.marker), d.section.cx, d.section.cy);
+  d.volume_rel = membrane::volume(X_, cell_.mesh.triangles) / V0_;
+  d.area_rel = membrane::area(X_, cell_.mesh.triangles) / A0_;
+  d.energy = membrane_.energy(X_);
+  d.lattice_mass = lat_.mass();
+  return d;
+}
+
+}  // namespace rbcx::sim

@@ -1,0 +1,68 @@
+#pragma once
+// One cell in simple shear: the coupled IB-LBM-FEM time loop (seed section 2.4), in lattice units.
+//
+// Step order (reference notes 6.6, after Krueger's recommendation):
+//   1. membrane forces F(X) from the current node positions          (FEM, seed eq. 6-7)
+//   2. spread F to the lattice force density                          (seed eq. 8)
+//   3. interpolate the velocity at the nodes from the current populations with the new force
+//      (the Guo velocity u = (sum c f + F/2)/rho, the same the collision will use)  (eq. 11)
+//   4. move the nodes, X += U dt                                      (explicit Euler, eq. 12)
+//   5. collide and stream with the force                              (seed eq. 1)
+#include <string>
+
+#include "coupling/ib.hpp"
+#include "lattice/lattice.hpp"
+#include "membrane/membrane.hpp"
+#include "membrane/shapes.hpp"
+#include "sim/diagnostics.hpp"
+#include "sim/units.hpp"
+
+namespace rbcx::sim {
+
+struct RunSetup {
+  Dimensionless flow;
+  membrane::CellSpec cell;  // radius is ignored: flow.radius sets it (in lattice spacings)
+  std::string law = "skalak";
+  double C = 1.0;
+  coupling::Kernel kernel = coupling::Kernel::four_point;
+  lattice::Collision collision = lattice::Collision::trt;
+  int threads = 0;
+};
+
+struct Diagnostics {
+  double t_star = 0;
+  Section section;                 // D_xy, theta in the shear plane
+  double marker_angle_deg = 0;     // marker about the section centroid
+  double volume_rel = 1, area_rel = 1;
+  membrane::EnergyBudget energy;   // lattice units
+  double lattice_mass = 0;         // sum of rho over the box
+};
+
+class Simulation {
+ public:
+  explicit Simulation(const RunSetup& setup);
+
+  void step();
+  // Steps until t* >= t (rounding the number of steps up).
+  void run_to(double t_star);
+
+  long steps() const { return lat_.steps(); }
+  double t_star() const { return static_cast<double>(lat_.steps()) * units_.gammadot; }
+  const LatticeUnits& units() const { return units_; }
+  const membrane::Cell& cell() const { return cell_; }
+  const membrane::Points& positions() const { return X_; }  // lattice coordinates
+  const lattice::Lattice<double>& lattice() const { return lat_; }
+  Diagnostics diagnostics() const;
+
+ private:
+  RunSetup setup_;
+  LatticeUnits units_;
+  membrane::Cell cell_;     // reference shape, centred at the origin
+  membrane::Membrane membrane_;
+  lattice::Lattice<double> lat_;
+  coupling::Spreader<double> spreader_;
+  membrane::Points X_, F_, U_;
+  double V0_ = 0, A0_ = 0;
+};
+
+}  // namespace rbcx::sim

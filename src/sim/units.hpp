@@ -1,0 +1,36 @@
+#pragma once
+// The one place where the dimensionless inputs of a run (the seed's G and Re, the cell radius in
+// lattice spacings, the box in radii) become lattice units. Lattice units: dx = dt = 1, rho = 1.
+//   nu = (tau - 1/2)/3,  mu = rho nu,  Re = rho gammadot R^2 / mu  ->  gammadot = Re nu / R^2,
+//   G = mu gammadot R / Es  ->  Es = mu gammadot R / G,  kappa = bending * Es R^2,
+//   wall speed = gammadot * n / 2 (walls n apart),  steps per unit t* = 1 / gammadot.
+#include <string>
+
+namespace rbcx::sim {
+
+struct Dimensionless {
+  double G = 0.2;          // mu gammadot R / Es (seed section 3)
+  double Re = 0.1;         // rho gammadot R^2 / mu
+  double bending = 0.0;    // kappa / (Es R^2)
+  double radius = 6.0;     // R, the volume-equivalent radius, in lattice spacings
+  double box = 10.0;       // cube edge in R (seed: 10 R)
+  double tau = 1.0;        // LBM relaxation time
+};
+
+struct LatticeUnits {
+  int n = 0;                  // cells per box edge
+  double tau = 0, nu = 0, mu = 0;
+  double gammadot = 0;        // shear rate, 1/step
+  double wall_speed = 0;      // each wall, along +-x
+  double wall_mach = 0;       // wall_speed / cs
+  double Es = 0, kappa = 0;   // membrane moduli (energy/area, energy)
+  double steps_per_tstar = 0; // 1 / gammadot
+  // Explicit membrane coupling: a node pulled by the stiffest elastic mode relaxes on a time
+  // ~ mu dx / Es; Es dt / (mu dx) = Re nu / (G R) is its inverse in steps and must stay below ~1.
+  double membrane_stability = 0;
+};
+
+// Throws std::invalid_argument naming the input and what is allowed.
+LatticeUnits derive(const Dimensionless& d);
+
+}  // namespace rbcx::sim

@@ -1,0 +1,131 @@
+// Delta kernels and the immersed-boundary transfer.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "coupling/ib.hpp"
+
+using namespace rbcx;
+using namespace rbcx::coupling;
+using ::testing::HasSubstr;
+
+namespace {
+const Kernel kernels[] = {Kernel::two_point, Kernel::three_point, Kernel::four_point};
+
+lattice::Lattice<double> box(int n) {
+  lattice::Params p;
+  p.nx = p.ny = p.nz = n;
+  p.tau = 0.8;
+  p.walls = false;
+  p.force_field = true;
+  return lattice::Lattice<double>(p);
+}
+}  // namespace
+
+TEST(Delta, WeightsSumToOneWithZeroFirstMoment) {
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(0.0, 10.0);
+  for (Kernel k : kernels)
+    for (int t = 0; t < 200; ++t) {
+      const double s = u(rng);
+      const Stencil1D st = stencil(k, s);
+      double sum = 0, first = 0;
+      for (int j = 0; j < width(k); ++j) {
+        sum += st.w[j];
+        first += st.w[j] * (st.i0 + j - s);
+        EXPECT_GE(st.w[j], 0.0);
+      }
+      EXPECT_NEAR(sum, 1.0, 1e-14) << name(k) << " s=" << s;
+      EXPECT_NEAR(first, 0.0, 1e-14) << name(k) << " s=" << s;
+      // Nothing of the kernel lies outside the stencil.
+      EXPECT_EQ(phi(k, st.i0 - 1 - s), 0.0);
+      EXPECT_EQ(phi(k, st.i0 + width(k) - s), 0.0);
+    }
+}
+
+TEST(Delta, SeedKernelIsTheHatFunction) {
+  EXPECT_DOUBLE_EQ(phi(Kernel::two_point, 0.25), 0.75);
+  EXPECT_DOUBLE_EQ(phi(Kernel::two_point, -0.6), 0.4);
+  EXPECT_EQ(phi(Kernel::two_point, 1.0), 0.0);
+  EXPECT_NEAR(phi(Kernel::four_point, 0.0), 0.5, 1e-15);  // (3 + 1)/8
+  EXPECT_NEAR(phi(Kernel::three_point, 0.0), 2.0 / 3.0, 1e-15);
+}
+
+TEST(Delta, ParsesTheSceneNamesAndRefusesOthers) {
+  EXPECT_EQ(parse_kernel("2-point"), Kernel::two_point);
+  EXPECT_EQ(parse_kernel("4-point"), Kernel::four_point);
+  try {
+    parse_kernel("gauss");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("\"2-point\", \"3-point\", \"4-point\""));
+  }
+}
+
+TEST(ImmersedBoundary, SpreadingConservesTotalForceAndClearsItsOldCells) {
+  for (Kernel k : kernels) {
+    auto lat = box(12);
+    Spreader<double> sp(k);
+    Points X(3, 3), F(3, 3);
+    X << 0.3, 5.5, 11.8,  //
+        6.2, 0.1, 3.3,    //
+        2.0, 7.7, 11.5;   // nodes near and across the periodic faces
+    F << 1.0, -2.0, 0.5,  //
+        0.25, 3.0, -1.0,  //
+        -0.5, 1.5, 2.0;
+    sp.spread(X, F, lat);
+    for (int a = 0; a < 3; ++a) {
+      double total = 0;
+      for (int z = 0; z < 12; ++z)
+        for (int y = 0; y < 12; ++y)
+          for (int x = 0; x < 12; ++x) total += lat.force(a)[lat.index(x, y, z)];
+      EXPECT_NEAR(total, F.row(a).sum(), 1e-13) << name(k);
+    }
+    // Spreading elsewhere leaves nothing of the first spread behind.
+    X.array() += 3.0;
+    sp.spread(X, Points::Zero(3, 3), lat);
+    double rest = 0;
+    for (int a = 0; a < 3; ++a)
+      for (int z = 0; z < 12; ++z)
+        for (int y = 0; y < 12; ++y)
+          for (int x = 0; x < 12; ++x) rest += std::abs(lat.force(a)[lat.index(x, y, z)]);
+    EXPECT_EQ(rest, 0.0);
+  }
+}
+
+TEST(ImmersedBoundary, InterpolationIsExactForALinearField) {
+  for (Kernel k : kernels) {
+    lattice::Params p;
+    p.nx = p.ny = p.nz = 16;
+    p.tau = 0.9;
+    p.wall_speed = 0.04;
+    p.force_field = true;
+    lattice::Lattice<double> lat(p);
+    lat.init_shear();  // u = (gammadot (y - 7.5), 0, 0) exactly
+    Points X(3, 4), U;
+    X << 3.1, 8.0, 10.5, 7.25,  //
+        4.4, 7.5, 9.9, 11.2,    //
+        2.2, 13.6, 8.0, 0.4;
+    interpolate(lat, X, k, U);
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_NEAR(U(0, i), lat.shear_rate() * (X(1, i) - 7.5), 1e-14) << name(k);
+      EXPECT_NEAR(U(1, i), 0.0, 1e-14);
+      EXPECT_NEAR(U(2, i), 0.0, 1e-14);
+    }
+  }
+}
+
+TEST(ImmersedBoundary, SpreadForceReachesTheFluidMomentumExactly) {
+  // A point force spread into a periodic box adds exactly F to the momentum each step.
+  auto lat = box(10);
+  Spreader<double> sp(Kernel::four_point);
+  Points X(3, 1), F(3, 1);
+  X << 4.3, 5.6, 2.1;
+  F << 1e-4, -2e-4, 3e-4;
+  sp.spread(X, F, lat);
+  lat.run(3);
+  const auto j = lat.momentum();
+  for (int a = 0; a < 3; ++a) EXPECT_NEAR(j[a], 3.0 * F(a, 0), 1e-15);
+}

@@ -1,0 +1,86 @@
+// Unit conversion and shape diagnostics.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "membrane/shapes.hpp"
+#include "sim/diagnostics.hpp"
+#include "sim/units.hpp"
+
+using namespace rbcx;
+using ::testing::HasSubstr;
+
+TEST(Units, DimensionlessGroupsComeBackFromTheLatticeValues) {
+  sim::Dimensionless d;
+  d.G = 0.05;
+  d.Re = 0.2;
+  d.radius = 7.0;
+  d.box = 10.0;
+  d.tau = 0.9;
+  d.bending = 0.01;
+  const sim::LatticeUnits u = sim::derive(d);
+  EXPECT_EQ(u.n, 70);
+  EXPECT_NEAR(u.nu, 0.4 / 3.0, 1e-15);
+  EXPECT_NEAR(u.gammadot * d.radius * d.radius / u.nu, d.Re, 1e-14);      // Re = gammadot R^2 / nu
+  EXPECT_NEAR(u.mu * u.gammadot * d.radius / u.Es, d.G, 1e-14);           // G = mu gammadot R / Es
+  EXPECT_NEAR(u.kappa / (u.Es * d.radius * d.radius), d.bending, 1e-14);
+  EXPECT_NEAR(2.0 * u.wall_speed / u.n, u.gammadot, 1e-16);              // walls n apart
+  EXPECT_NEAR(u.steps_per_tstar * u.gammadot, 1.0, 1e-14);
+  EXPECT_NEAR(u.membrane_stability, d.Re * u.nu / (d.G * d.radius), 1e-12);
+}
+
+TEST(Units, RefusesBadInputNamingTheKey) {
+  auto refusal = [](sim::Dimensionless d) -> std::string {
+    try {
+      sim::derive(d);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "";
+  };
+  sim::Dimensionless d;
+  d.G = 0;
+  EXPECT_THAT(refusal(d), HasSubstr("flow.G"));
+  d = {};
+  d.Re = -1;
+  EXPECT_THAT(refusal(d), HasSubstr("flow.Re"));
+  d = {};
+  d.radius = 0;
+  EXPECT_THAT(refusal(d), HasSubstr("domain.resolution"));
+}
+
+TEST(Diagnostics, SectionOfAnEllipsoidGivesItsAxesAndAngle) {
+  // Ellipsoid with semi-axes a = 2, b = 1 in the shear plane (c = 1.5), turned by 30 degrees.
+  const membrane::Mesh s = membrane::icosphere(5);
+  membrane::Points x = s.nodes;
+  x.row(0) *= 2.0;
+  x.row(2) *= 1.5;
+  const double th = 30.0 * M_PI / 180.0;
+  Eigen::Matrix3d R;
+  R << std::cos(th), -std::sin(th), 0, std::sin(th), std::cos(th), 0, 0, 0, 1;
+  x = (R * x).colwise() + Eigen::Vector3d(3, -1, 0.5);
+  const sim::Section sec = sim::shear_plane_section(x, s.triangles, 0.5);
+  // The inscribed polygon is a little smaller than the ellipse: within 0.1% at level 5.
+  EXPECT_NEAR(sec.L1 / 2.0, 1.0, 1e-3);
+  EXPECT_NEAR(sec.L2 / 1.0, 1.0, 1e-3);
+  EXPECT_NEAR(sec.D_xy, 1.0 / 3.0, 1e-3);
+  EXPECT_NEAR(sec.theta_deg, 30.0, 0.05);
+  EXPECT_NEAR(sec.cx, 3.0, 1e-9);
+  EXPECT_NEAR(sec.cy, -1.0, 1e-9);
+  EXPECT_NEAR(sec.area, M_PI * 2.0, 2e-3 * M_PI * 2.0);
+}
+
+TEST(Diagnostics, RestingCellsAtTheSeedsInitialAngles) {
+  for (double th0 : {0.0, 45.0, 90.0}) {
+    membrane::CellSpec s;
+    s.level = 4;
+    s.theta0_deg = th0;
+    const membrane::Cell c = membrane::make_cell(s);
+    const sim::Section sec = sim::shear_plane_section(c.mesh.nodes, c.mesh.triangles, 0.0);
+    EXPECT_NEAR(std::fmod(sec.theta_deg + 180.0, 180.0), std::fmod(th0 + 180.0, 180.0), 0.1);
+    EXPECT_GT(sec.D_xy, 0.4);  // a flat disc seen edge-on
+    const double m = sim::angle_deg(c.mesh.nodes(0, c.marker), c.mesh.nodes(1, c.marker), sec.cx, sec.cy);
+    EXPECT_NEAR(m, th0, 1e-9);
+  }
+}
