@@ -53,6 +53,14 @@ target_include_directories(rbcx_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rbcx_sim PUBLIC rbcx_coupling)
 rbcx_target_defaults(rbcx_sim)
 
+# Scene files (TOML) -> validated, immutable scenes -> solver setups.
+find_package(tomlplusplus REQUIRED)
+add_library(rbcx_scene STATIC
+  scene/scene.cpp)
+target_include_directories(rbcx_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rbcx_scene PUBLIC rbcx_sim PRIVATE tomlplusplus::tomlplusplus)
+rbcx_target_defaults(rbcx_scene)
+
 # Measurements shared by `rbcx bench` and the Google Benchmark targets.
 add_library(rbcx_perf STATIC
   bench/stream.cpp
@@ -63,7 +71,8 @@ rbcx_target_defaults(rbcx_perf)
 
 add_executable(rbcx
   app/main.cpp
-  app/cmd_bench.cpp)
+  app/cmd_bench.cpp
+  app/cmd_check.cpp)
 target_compile_definitions(rbcx PRIVATE RBCX_VERSION="${PROJECT_VERSION}")
-target_link_libraries(rbcx PRIVATE rbcx_perf)
+target_link_libraries(rbcx PRIVATE rbcx_perf rbcx_scene)
 rbcx_target_defaults(rbcx)

@@ -37,3 +37,8 @@ rbcx_test(test_coupling_fast fast
   sim/test_units_diagnostics.cpp)
 rbcx_test(test_sim_validation validation
   sim/test_capsule.cpp)
+
+set(RBCX_TEST_LIBS rbcx_scene)
+rbcx_test(test_scene_fast fast
+  scene/test_scene.cpp)
+target_compile_definitions(test_scene_fast PRIVATE RBCX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

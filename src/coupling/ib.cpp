@@ -26,26 +26,53 @@ void Spreader<T>::spread(const Points& X, const Points& F, lattice::Lattice<T>& 
   T* fx = lat.force(0);
   T* fy = lat.force(1);
   T* fz = lat.force(2);
-  for (std::size_t c : touched_) fx[c] = fy[c] = fz[c] = T(0);
-  touched_.clear();
+  auto cell_y = [&](int y) { return p.walls ? y : wrap(y, p.ny); };
+  // Clear the block the last call wrote.
+  for (int z = lo_[2]; z <= hi_[2]; ++z)
+    for (int y = lo_[1]; y <= hi_[1]; ++y) {
+      const int yy = cell_y(y);
+      if (yy < 0 || yy >= p.ny) continue;
+      for (int x = lo_[0]; x <= hi_[0]; ++x) {
+        const std::size_t cell = lat.index(wrap(x, p.nx), yy, wrap(z, p.nz));
+        fx[cell] = fy[cell] = fz[cell] = T(0);
+      }
+    }
+  const Eigen::Index nodes = X.cols();
+  if (nodes == 0) {
+    hi_[0] = hi_[1] = hi_[2] = -1;
+    return;
+  }
   const int n = width(kernel_);
-  for (Eigen::Index i = 0; i < X.cols(); ++i) {
-    const Stencil3 st = stencil3(kernel_, X, i);
-    for (int c = 0; c < n; ++c) {
-      const int z = wrap(st.s[2].i0 + c, p.nz);
+  std::vector<Stencil3> st(static_cast<std::size_t>(nodes));
+  for (Eigen::Index i = 0; i < nodes; ++i) st[i] = stencil3(kernel_, X, i);
+  for (int a = 0; a < 3; ++a) {
+    lo_[a] = st[0].s[a].i0;
+    hi_[a] = st[0].s[a].i0 + n - 1;
+    for (const Stencil3& s3 : st) {
+      lo_[a] = std::min(lo_[a], s3.s[a].i0);
+      hi_[a] = std::max(hi_[a], s3.s[a].i0 + n - 1);
+    }
+  }
+  // Each unwrapped z-plane of the block gathers the nodes that reach it, in node order.
+  // (A block deeper than the box would map two planes onto one cell: then one thread does all.)
+  const int z0 = lo_[2], planes = hi_[2] - lo_[2] + 1;
+#pragma omp parallel for schedule(static) if (planes <= p.nz)
+  for (int zp = 0; zp < planes; ++zp) {
+    const int zu = z0 + zp, z = wrap(zu, p.nz);
+    for (Eigen::Index i = 0; i < nodes; ++i) {
+      const Stencil3& s3 = st[i];
+      const int c = zu - s3.s[2].i0;
+      if (c < 0 || c >= n) continue;
       for (int b = 0; b < n; ++b) {
-        int y = st.s[1].i0 + b;
-        if (!p.walls) y = wrap(y, p.ny);
+        const int y = cell_y(s3.s[1].i0 + b);
         if (y < 0 || y >= p.ny) continue;
-        const double wyz = st.s[1].w[b] * st.s[2].w[c];
+        const double wyz = s3.s[1].w[b] * s3.s[2].w[c];
         for (int a = 0; a < n; ++a) {
-          const double wt = st.s[0].w[a] * wyz;
-          if (wt == 0.0) continue;
-          const std::size_t cell = lat.index(wrap(st.s[0].i0 + a, p.nx), y, z);
+          const double wt = s3.s[0].w[a] * wyz;
+          const std::size_t cell = lat.index(wrap(s3.s[0].i0 + a, p.nx), y, z);
           fx[cell] += T(wt * F(0, i));
           fy[cell] += T(wt * F(1, i));
           fz[cell] += T(wt * F(2, i));
-          touched_.push_back(cell);
         }
       }
     }
@@ -67,6 +94,7 @@ void interpolate(const lattice::Lattice<T>& lat, const Points& X, Kernel k, Poin
   }
   std::vector<double> u(3 * static_cast<std::size_t>(bn[0]) * bn[1] * bn[2], 0.0);
   auto at = [&](int a, int b, int c) { return 3 * (static_cast<std::size_t>(a) + bn[0] * (static_cast<std::size_t>(b) + static_cast<std::size_t>(bn[1]) * c)); };
+#pragma omp parallel for collapse(2) schedule(static)
   for (int c = 0; c < bn[2]; ++c)
     for (int b = 0; b < bn[1]; ++b) {
       const int y = p.walls ? b0[1] + b : wrap(b0[1] + b, p.ny);
@@ -80,7 +108,9 @@ void interpolate(const lattice::Lattice<T>& lat, const Points& X, Kernel k, Poin
       }
     }
   const int n = width(k);
-  for (Eigen::Index i = 0; i < X.cols(); ++i) {
+  const Eigen::Index nodes = X.cols();
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index i = 0; i < nodes; ++i) {
     const Stencil3 st = stencil3(k, X, i);
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     for (int c = 0; c < n; ++c)

@@ -14,8 +14,9 @@ namespace rbcx::coupling {
 using membrane::Points;
 
 // Spreads nodal forces F (3 x Nn, force per node) into the lattice's force-density field
-// (seed eq. 8: f(x) = sum_s F_s delta(x - X_s), dx = 1). Remembers where it wrote, so the next
-// call clears only those cells instead of the whole field.
+// (seed eq. 8: f(x) = sum_s F_s delta(x - X_s), dx = 1). Remembers the block of cells it wrote,
+// so the next call clears only those instead of the whole field. Parallel over z-planes, each
+// plane summing its nodes in node order: the same sums for any thread count.
 template <class T>
 class Spreader {
  public:
@@ -25,7 +26,7 @@ class Spreader {
 
  private:
   Kernel kernel_;
-  std::vector<std::size_t> touched_;  // cells written by the last spread
+  int lo_[3] = {0, 0, 0}, hi_[3] = {-1, -1, -1};  // last block written (unwrapped, inclusive)
 };
 
 // Interpolates the lattice velocity (the Guo velocity, including the half-force shift of the

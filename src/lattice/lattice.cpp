@@ -48,6 +48,9 @@ Lattice<T>::Lattice(const Params& p) : p_(p) {
   first_ = line;
   pitch_ = (first_ + p_.nx + 1 + line - 1) / line * line;
   stored_ = pitch_ * p_.ny * p_.nz;
+  for (int i = 0; i < Q; ++i)
+    upwind_[i] = static_cast<std::ptrdiff_t>(c[i][0]) +
+                 static_cast<std::ptrdiff_t>(pitch_) * (c[i][1] + static_cast<std::ptrdiff_t>(p_.ny) * c[i][2]);
   stride_ = (stored_ + page - 1) / page * page + 192 / sizeof(T);
   threads_ = p_.threads > 0 ? p_.threads : omp_get_max_threads();
   f_ = allocate(Q * stride_);
@@ -135,11 +138,21 @@ template <class T>
 void Lattice<T>::shifted_populations(int x, int y, int z, double h[Q]) const {
   const std::size_t idx = index(x, y, z);
   if (steps_ % 2 == 0) {
-    for (int i = 0; i < Q; ++i) h[i] = pop(i)[slot_index(i, x, y, z)];
+    // Natural layout; only the x-edge cells may still have values in the ghosts.
+    if (x > 0 && x < p_.nx - 1) {
+      for (int i = 0; i < Q; ++i) h[i] = pop(i)[idx];
+    } else {
+      for (int i = 0; i < Q; ++i) h[i] = pop(i)[slot_index(i, x, y, z)];
+    }
     return;
   }
   // After an even step the value that will arrive along c_i sits in the opposite slot of the
-  // upwind cell, or, off a wall, in this cell's own slot i (bounced, plus Ladd's term).
+  // upwind cell (the ghosts stand in across x), or, off a wall, in this cell's own slot i
+  // (bounced, plus Ladd's term). Away from the y walls and the z wrap that is a fixed offset.
+  if (y > 0 && y < p_.ny - 1 && z > 0 && z < p_.nz - 1) {
+    for (int i = 0; i < Q; ++i) h[i] = pop(opposite(i))[idx - upwind_[i]];
+    return;
+  }
   for (int i = 0; i < Q; ++i) {
     const int ys = y - c[i][1];
     if (p_.walls && (ys < 0 || ys >= p_.ny)) {

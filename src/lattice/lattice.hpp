@@ -102,6 +102,7 @@ class Lattice {
   // ghost just before) and are pitch_ elements long, so vector loads never split cache lines.
   std::size_t first_ = 0;
   std::size_t pitch_ = 0;
+  std::ptrdiff_t upwind_[d3q19::Q] = {};  // index offset of x + c_i from x (no wrap)
   std::size_t stride_ = 0;  // elements between direction arrays (padded against cache aliasing)
   Buffer f_;                // 19 * stride_ shifted populations h_i = f_i - w_i
   Buffer force_;            // 3 * stride_ force density, or empty

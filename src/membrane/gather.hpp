@@ -24,6 +24,6 @@ class NodeGather {
 };
 
 // Elements per parallel region below which one thread is faster than waking the others.
-inline constexpr int parallel_threshold = 4096;
+inline constexpr int parallel_threshold = 1024;
 
 }  // namespace rbcx::membrane

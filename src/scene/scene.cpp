@@ -1,0 +1,278 @@
+#include "scene/scene.hpp"
+
+#include <toml++/toml.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "membrane/shapes.hpp"
+
+namespace rbcx::scene {
+
+namespace {
+
+// "file:line:col: " for a node or key, or "file: --set " when it has no place in the file.
+std::string where(const Scene& s, const toml::source_region& src) {
+  std::ostringstream m;
+  m << s.source;
+  if (src.begin.line > 0)
+    m << ":" << src.begin.line << ":" << src.begin.column << ": ";
+  else
+    m << ": --set ";  // only overrides have no place in the file
+  return m.str();
+}
+
+[[noreturn]] void fail(const Scene& s, const toml::node& n, const std::string& key, const std::string& what) {
+  throw SceneError(where(s, n.source()) + key + " " + what);
+}
+[[noreturn]] void fail(const Scene& s, const toml::key& k, const std::string& key, const std::string& what) {
+  throw SceneError(where(s, k.source()) + key + " " + what);
+}
+
+double number(const Scene& s, const toml::node& n, const std::string& key) {
+  if (auto v = n.value<double>()) return *v;
+  fail(s, n, key, "must be a number");
+}
+
+double positive(const Scene& s, const toml::node& n, const std::string& key) {
+  const double v = number(s, n, key);
+  if (!(v > 0.0) || !std::isfinite(v)) fail(s, n, key, "must be a positive number, got " + std::to_string(v));
+  return v;
+}
+
+std::string choice(const Scene& s, const toml::node& n, const std::string& key, const std::vector<std::string>& allowed) {
+  std::string list;
+  for (const auto& a : allowed) list += std::string(list.empty() ? "" : ", ") + "\"" + a + "\"";
+  auto v = n.value<std::string>();
+  if (!v) fail(s, n, key, "must be one of " + list);
+  for (const auto& a : allowed)
+    if (*v == a) return *v;
+  fail(s, n, key, "is \"" + *v + "\"; allowed: " + list);
+}
+
+// The keys of every section, in the order they are documented.
+const std::map<std::string, std::vector<std::string>> known = {
+    {"cell", {"shape", "aspect", "law", "C", "bending", "mesh_level", "theta0_deg"}},
+    {"flow", {"G", "Re"}},
+    {"domain", {"box", "resolution", "kernel", "collision", "tau"}},
+    {"run", {"t_end", "output_every", "snapshot_every"}},
+    {"effects", {"disable"}},
+};
+
+std::string list_of(const std::vector<std::string>& keys) {
+  std::string l;
+  for (const auto& k : keys) l += std::string(l.empty() ? "" : ", ") + k;
+  return l;
+}
+
+// Puts one "a.b=value" override into the table, replacing what the file said.
+void apply_override(toml::table& root, const std::string& o, const Scene& s) {
+  const auto eq = o.find('=');
+  const auto dot = o.find('.');
+  if (eq == std::string::npos || dot == std::string::npos || dot > eq)
+    throw SceneError(s.source + ": --set " + o + ": expected section.key=value, e.g. flow.G=0.01");
+  const std::string section = o.substr(0, dot), key = o.substr(dot + 1, eq - dot - 1), value = o.substr(eq + 1);
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value);
+  } catch (const toml::parse_error&) {
+    parsed = toml::table{{"v", value}};  // a bare word: a string
+  }
+  auto* sec = root[section].as_table();
+  if (!sec) {
+    root.insert_or_assign(section, toml::table{});
+    sec = root[section].as_table();
+  }
+  sec->insert_or_assign(key, *parsed["v"].node());
+}
+
+}  // namespace
+
+Scene parse(const std::string& text, const std::string& source, const std::vector<std::string>& overrides) {
+  Scene s;
+  s.source = source;
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream m;
+    m << source << ":" << e.source().begin.line << ":" << e.source().begin.column << ": " << e.description();
+    throw SceneError(m.str());
+  }
+  for (const std::string& o : overrides) apply_override(root, o, s);
+
+  // Unknown sections and keys are errors, not ignored.
+  for (auto&& [sec_key, sec_node] : root) {
+    const std::string sec(sec_key.str());
+    auto it = known.find(sec);
+    if (it == known.end() || !sec_node.is_table()) {
+      std::string secs;
+      for (const auto& [k, v] : known) secs += std::string(secs.empty() ? "" : ", ") + "[" + k + "]";
+      fail(s, sec_key, sec, "is not a section of a scene; sections are " + secs);
+    }
+    for (auto&& [key, node] : *sec_node.as_table()) {
+      const std::string k(key.str());
+      bool ok = false;
+      for (const auto& a : it->second) ok = ok || a == k;
+      if (!ok) fail(s, key, sec + "." + k, "is not a key of [" + sec + "]; its keys are " + list_of(it->second));
+    }
+  }
+
+  auto get = [&](const char* sec, const char* key) -> const toml::node* { return root[sec][key].node(); };
+  if (auto n = get("cell", "shape")) s.shape = choice(s, *n, "cell.shape", {"biconcave", "sphere", "spheroid"});
+  if (auto n = get("cell", "aspect")) {
+    s.aspect = number(s, *n, "cell.aspect");
+    if (!(s.aspect > 0.0 && s.aspect <= 1.0)) fail(s, *n, "cell.aspect", "must be in (0, 1], got " + std::to_string(s.aspect));
+  }
+  if (auto n = get("cell", "law")) s.law = choice(s, *n, "cell.law", {"skalak", "neo-hookean"});
+  if (auto n = get("cell", "C")) s.C = positive(s, *n, "cell.C");
+  if (auto n = get("cell", "bending")) {
+    s.bending = number(s, *n, "cell.bending");
+    if (!(s.bending >= 0.0)) fail(s, *n, "cell.bending", "must be >= 0 (kappa / (Es R^2)), got " + std::to_string(s.bending));
+  }
+  if (auto n = get("cell", "mesh_level")) {
+    auto v = n->value<int64_t>();
+    if (!v || *v < 0 || *v > membrane::max_level)
+      fail(s, *n, "cell.mesh_level", "must be an integer 0..5 (12, 42, 162, 642, 2562, 10242 nodes)");
+    s.mesh_level = static_cast<int>(*v);
+  }
+  if (auto n = get("cell", "theta0_deg")) s.theta0_deg = number(s, *n, "cell.theta0_deg");
+  if (auto n = get("flow", "G")) s.G = positive(s, *n, "flow.G");
+  if (auto n = get("flow", "Re")) {
+    if (n->value<std::string>()) {
+      if (*n->value<std::string>() != "auto") fail(s, *n, "flow.Re", "must be a positive number or \"auto\"");
+      s.Re_auto = true;
+    } else {
+      s.Re = positive(s, *n, "flow.Re");
+      s.Re_auto = false;
+    }
+  }
+  if (auto n = get("domain", "box")) {
+    s.box = positive(s, *n, "domain.box");
+    if (s.box < 3.0) fail(s, *n, "domain.box", "must be at least 3 (cell radii), got " + std::to_string(s.box));
+  }
+  if (auto n = get("domain", "resolution")) {
+    if (n->value<std::string>()) {
+      if (*n->value<std::string>() != "match") fail(s, *n, "domain.resolution", "must be a number (R in lattice units) or \"match\"");
+      s.resolution_match = true;
+    } else {
+      s.resolution = positive(s, *n, "domain.resolution");
+      s.resolution_match = false;
+    }
+  }
+  if (auto n = get("domain", "kernel")) s.kernel = choice(s, *n, "domain.kernel", {"2-point", "3-point", "4-point"});
+  if (auto n = get("domain", "collision")) s.collision = choice(s, *n, "domain.collision", {"bgk", "trt"});
+  if (auto n = get("domain", "tau")) {
+    s.tau = number(s, *n, "domain.tau");
+    if (!(s.tau > 0.5)) fail(s, *n, "domain.tau", "must be > 0.5, got " + std::to_string(s.tau));
+  }
+  if (auto n = get("run", "t_end")) s.t_end = positive(s, *n, "run.t_end");
+  if (auto n = get("run", "output_every")) s.output_every = positive(s, *n, "run.output_every");
+  if (auto n = get("run", "snapshot_every")) {
+    s.snapshot_every = number(s, *n, "run.snapshot_every");
+    if (!(s.snapshot_every >= 0.0)) fail(s, *n, "run.snapshot_every", "must be >= 0 (0: no snapshots)");
+  }
+  if (auto n = get("effects", "disable")) {
+    const toml::array* a = n->as_array();
+    if (!a) fail(s, *n, "effects.disable", "must be a list of effect names: " + sim::effect_names());
+    for (const toml::node& e : *a) {
+      auto v = e.value<std::string>();
+      if (!v || !sim::parse_effect(*v))
+        fail(s, e, "effects.disable", "entries must be effect names: " + sim::effect_names());
+      s.disable.push_back(*v);
+    }
+  }
+
+  // Resolution matched to the mesh: mean edge = one lattice spacing.
+  if (s.resolution_match) {
+    membrane::CellSpec c;
+    c.shape = membrane::parse_shape(s.shape);
+    c.aspect = s.aspect;
+    c.level = s.mesh_level;
+    c.radius = 1.0;
+    const membrane::Cell cell = membrane::make_cell(c);
+    s.resolution = 1.0 / membrane::quality(cell.mesh.nodes, cell.mesh.triangles).mean_edge;
+  }
+  // "auto" Re: the largest Re up to the ceiling whose explicit membrane coupling stays within
+  // the bound Es dt / (mu dx) = Re nu / (G R) <= max_membrane_stability.
+  const double nu = (s.tau - 0.5) / 3.0;
+  if (s.Re_auto) s.Re = std::min(re_auto_ceiling, max_membrane_stability * s.G * s.resolution / nu);
+
+  // Effects: derived from the content, then masked.
+  using sim::Effect;
+  sim::set(s.effects, Effect::shear);
+  sim::set(s.effects, Effect::elasticity);
+  sim::set(s.effects, Effect::bending, s.bending > 0.0);
+  sim::set(s.effects, Effect::marker);
+  for (const std::string& d : s.disable) {
+    const Effect e = *sim::parse_effect(d);
+    if (e == Effect::bending && s.bending > 0.0)
+      throw SceneError(s.source + ": cell.bending = " + std::to_string(s.bending) +
+                       " needs the effect \"bending\", which effects.disable turns off: set cell.bending = 0 or "
+                       "remove \"bending\" from effects.disable");
+    if (e == Effect::shear)
+      throw SceneError(s.source + ": flow.G = " + std::to_string(s.G) +
+                       " needs the effect \"shear\", which effects.disable turns off; remove it from effects.disable");
+    if (!sim::has(s.effects, e))
+      s.warnings.push_back("effects.disable lists \"" + d + "\", which this scene does not use anyway");
+    sim::set(s.effects, e, false);
+  }
+  return s;
+}
+
+Scene load(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw SceneError(path + ": cannot read the scene file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse(text.str(), path, overrides);
+}
+
+std::string to_toml(const Scene& s) {
+  toml::array disable;
+  for (const auto& d : s.disable) disable.push_back(d);
+  toml::table t{
+      {"cell", toml::table{{"shape", s.shape},
+                           {"aspect", s.aspect},
+                           {"law", s.law},
+                           {"C", s.C},
+                           {"bending", s.bending},
+                           {"mesh_level", s.mesh_level},
+                           {"theta0_deg", s.theta0_deg}}},
+      {"flow", toml::table{{"G", s.G}, {"Re", s.Re}}},
+      {"domain", toml::table{{"box", s.box},
+                             {"resolution", s.resolution},
+                             {"kernel", s.kernel},
+                             {"collision", s.collision},
+                             {"tau", s.tau}}},
+      {"run", toml::table{{"t_end", s.t_end}, {"output_every", s.output_every}, {"snapshot_every", s.snapshot_every}}},
+      {"effects", toml::table{{"disable", disable}}},
+  };
+  std::ostringstream out;
+  out << t << "\n";
+  return out.str();
+}
+
+sim::RunSetup run_setup(const Scene& s) {
+  sim::RunSetup r;
+  r.flow.G = s.G;
+  r.flow.Re = s.Re;
+  r.flow.bending = sim::has(s.effects, sim::Effect::bending) ? s.bending : 0.0;
+  r.flow.radius = s.resolution;
+  r.flow.box = s.box;
+  r.flow.tau = s.tau;
+  r.cell.shape = membrane::parse_shape(s.shape);
+  r.cell.aspect = s.aspect;
+  r.cell.level = s.mesh_level;
+  r.cell.theta0_deg = s.theta0_deg;
+  r.law = s.law;
+  r.C = s.C;
+  r.kernel = coupling::parse_kernel(s.kernel);
+  r.collision = s.collision == "bgk" ? lattice::Collision::bgk : lattice::Collision::trt;
+  return r;
+}
+
+}  // namespace rbcx::scene

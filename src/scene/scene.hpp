@@ -1,0 +1,73 @@
+#pragma once
+// A scene: the TOML file that says what to simulate, in the seed's dimensionless groups.
+// Parsed once, validated, then immutable. Every key has a default; unknown keys are errors.
+//
+//   [cell]    shape = "biconcave" | "sphere" | "spheroid", aspect, law = "skalak" | "neo-hookean",
+//             C, bending (kappa / (Es R^2)), mesh_level, theta0_deg
+//   [flow]    G, Re (a number or "auto")
+//   [domain]  box (edge in R), resolution (R in lattice units, or "match": mean mesh edge = 1),
+//             kernel = "2-point" | "3-point" | "4-point", collision = "bgk" | "trt", tau
+//   [run]     t_end, output_every, snapshot_every (all in t*)
+//   [effects] disable = [ ... ]   (names in sim/effects.hpp)
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sim/effects.hpp"
+#include "sim/simulation.hpp"
+
+namespace rbcx::scene {
+
+struct Scene {
+  // [cell]
+  std::string shape = "biconcave";
+  double aspect = 0.5;
+  std::string law = "skalak";
+  double C = 1.0;
+  double bending = 0.0;
+  int mesh_level = 4;
+  double theta0_deg = 45.0;
+  // [flow]
+  double G = 0.2;
+  bool Re_auto = true;
+  double Re = 0.1;  // the value used: given, or chosen by "auto" (see resolve_re)
+  // [domain]
+  double box = 10.0;
+  bool resolution_match = true;
+  double resolution = 0.0;  // R in lattice spacings (resolved when "match")
+  std::string kernel = "4-point";
+  std::string collision = "trt";
+  double tau = 1.0;
+  // [run]
+  double t_end = 10.0;
+  double output_every = 0.05;
+  double snapshot_every = 0.5;
+  // [effects]
+  std::vector<std::string> disable;
+
+  std::string source = "<scene>";  // file name, for messages
+  sim::EffectSet effects;          // derived from the content, minus `disable`
+  std::vector<std::string> warnings;
+};
+
+// A scene error: file, line and key, and what is allowed.
+struct SceneError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Parses TOML text; `overrides` are "dotted.key=value" (value in TOML syntax, or a bare word
+// taken as a string). Throws SceneError.
+Scene parse(const std::string& text, const std::string& source, const std::vector<std::string>& overrides = {});
+Scene load(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// The fully resolved scene as TOML (every key, with the values used), for results files.
+std::string to_toml(const Scene& s);
+
+// Ceiling of "auto" Reynolds numbers, and the explicit-coupling bound it respects.
+inline constexpr double re_auto_ceiling = 0.1;
+inline constexpr double max_membrane_stability = 0.5;
+
+// The simulation setup in the solver's terms.
+sim::RunSetup run_setup(const Scene& s);
+
+}  // namespace rbcx::scene

@@ -1,0 +1,106 @@
+// Scene files: defaults, errors that name file, line and key, overrides, derived values.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "scene/scene.hpp"
+
+using namespace rbcx;
+using ::testing::HasSubstr;
+
+namespace {
+std::string error_of(const std::string& text, const std::vector<std::string>& sets = {}) {
+  try {
+    scene::parse(text, "test.toml", sets);
+  } catch (const scene::SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(Scene, EveryKeyHasADefault) {
+  const scene::Scene s = scene::parse("", "empty.toml");
+  EXPECT_EQ(s.shape, "biconcave");
+  EXPECT_EQ(s.mesh_level, 4);
+  EXPECT_DOUBLE_EQ(s.theta0_deg, 45.0);
+  EXPECT_DOUBLE_EQ(s.G, 0.2);
+  EXPECT_TRUE(s.Re_auto);
+  EXPECT_DOUBLE_EQ(s.box, 10.0);
+  EXPECT_EQ(s.kernel, "4-point");
+  EXPECT_EQ(s.collision, "trt");
+  EXPECT_TRUE(s.resolution_match);
+  EXPECT_GT(s.resolution, 10.0);  // level 4 biconcave: mean edge 0.09 R
+  EXPECT_TRUE(sim::has(s.effects, sim::Effect::elasticity));
+  EXPECT_FALSE(sim::has(s.effects, sim::Effect::bending));
+}
+
+TEST(Scene, UnknownKeysAndSectionsAreErrorsWithTheirLine) {
+  EXPECT_THAT(error_of("[cell]\nshape = \"sphere\"\nshapee = 1\n"),
+              HasSubstr("test.toml:3:1: cell.shapee is not a key of [cell]; its keys are shape, aspect"));
+  EXPECT_THAT(error_of("[fluid]\nG = 1\n"), HasSubstr("test.toml:1:2: fluid is not a section of a scene"));
+}
+
+TEST(Scene, BadValuesNameTheKeyAndWhatIsAllowed) {
+  EXPECT_THAT(error_of("[cell]\nshape = \"cube\"\n"),
+              HasSubstr("test.toml:2:9: cell.shape is \"cube\"; allowed: \"biconcave\", \"sphere\", \"spheroid\""));
+  EXPECT_THAT(error_of("[cell]\nmesh_level = 7\n"), HasSubstr("cell.mesh_level must be an integer 0..5"));
+  EXPECT_THAT(error_of("[flow]\nG = -1\n"), HasSubstr("flow.G must be a positive number"));
+  EXPECT_THAT(error_of("[flow]\nRe = \"fast\"\n"), HasSubstr("flow.Re must be a positive number or \"auto\""));
+  EXPECT_THAT(error_of("[domain]\nkernel = \"5-point\"\n"), HasSubstr("\"2-point\", \"3-point\", \"4-point\""));
+  EXPECT_THAT(error_of("[cell]\naspect = 1.5\n"), HasSubstr("cell.aspect must be in (0, 1]"));
+  EXPECT_THAT(error_of("[effects]\ndisable = [\"gravity\"]\n"), HasSubstr("\"shear\", \"elasticity\", \"bending\""));
+  EXPECT_THAT(error_of("[cell\n"), HasSubstr("test.toml:1:"));  // TOML syntax, with its place
+}
+
+TEST(Scene, OverridesReplaceFileValuesAndAreCheckedTheSameWay) {
+  const scene::Scene s = scene::parse("[flow]\nG = 0.2\n", "t.toml", {"flow.G=0.01", "cell.mesh_level=3", "cell.shape=sphere"});
+  EXPECT_DOUBLE_EQ(s.G, 0.01);
+  EXPECT_EQ(s.mesh_level, 3);
+  EXPECT_EQ(s.shape, "sphere");  // a bare word is a string
+  EXPECT_THAT(error_of("", {"cell.mesh_levl=3"}), HasSubstr("--set cell.mesh_levl is not a key of [cell]"));
+  EXPECT_THAT(error_of("", {"flowG=1"}), HasSubstr("expected section.key=value"));
+}
+
+TEST(Scene, AutoReynoldsNumberKeepsTheMembraneCouplingStable) {
+  const scene::Scene stiff = scene::parse("[flow]\nG = 0.0005\n", "t.toml");
+  const sim::LatticeUnits u = sim::derive(scene::run_setup(stiff).flow);
+  EXPECT_NEAR(u.membrane_stability, scene::max_membrane_stability, 1e-12);
+  EXPECT_LT(stiff.Re, scene::re_auto_ceiling);
+  const scene::Scene soft = scene::parse("[flow]\nG = 0.2\n", "t.toml");
+  EXPECT_DOUBLE_EQ(soft.Re, scene::re_auto_ceiling);
+  EXPECT_LT(sim::derive(scene::run_setup(soft).flow).membrane_stability, scene::max_membrane_stability);
+}
+
+TEST(Scene, EffectsFollowTheContentAndRefuseContradictions) {
+  EXPECT_TRUE(sim::has(scene::parse("[cell]\nbending = 0.01\n", "t").effects, sim::Effect::bending));
+  EXPECT_THAT(error_of("[cell]\nbending = 0.01\n[effects]\ndisable = [\"bending\"]\n"),
+              HasSubstr("needs the effect \"bending\""));
+  const scene::Scene s = scene::parse("[effects]\ndisable = [\"bending\", \"marker\"]\n", "t");
+  EXPECT_FALSE(sim::has(s.effects, sim::Effect::marker));
+  ASSERT_EQ(s.warnings.size(), 1u);  // bending was off anyway
+  EXPECT_THAT(s.warnings[0], HasSubstr("does not use anyway"));
+}
+
+TEST(Scene, ResolvedSceneRoundTripsThroughToml) {
+  const scene::Scene a = scene::parse("[cell]\nshape = \"sphere\"\nC = 10\n[flow]\nG = 0.05\n", "t", {"run.t_end=3"});
+  const scene::Scene b = scene::parse(scene::to_toml(a), "round-trip");
+  EXPECT_EQ(b.shape, a.shape);
+  EXPECT_DOUBLE_EQ(b.C, a.C);
+  EXPECT_DOUBLE_EQ(b.G, a.G);
+  EXPECT_DOUBLE_EQ(b.Re, a.Re);
+  EXPECT_FALSE(b.Re_auto);  // the resolved value is written, not "auto"
+  EXPECT_DOUBLE_EQ(b.resolution, a.resolution);
+  EXPECT_DOUBLE_EQ(b.t_end, 3.0);
+}
+
+TEST(Scene, EveryShippedSceneLoads) {
+  int n = 0;
+  for (const auto& f : std::filesystem::directory_iterator(RBCX_SOURCE_DIR "/assets/scenes")) {
+    if (f.path().extension() != ".toml") continue;
+    EXPECT_NO_THROW(scene::load(f.path().string())) << f.path();
+    ++n;
+  }
+  EXPECT_GE(n, 12);
+}
