@@ -1,6 +1,6 @@
 # rbcx: one red blood cell in simple shear flow, simulated (IB-LBM + FEM) and rendered headless.
 cmake_minimum_required(VERSION 3.25)
-project(rbcx VERSION 0.1.0 LANGUAGES CXX)
+project(rbcx VERSION 0.1.0 LANGUAGES C CXX)  # C: FindHDF5 probes with a C compiler
 
 # Release unless told otherwise: every number this project reports is a Release number.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

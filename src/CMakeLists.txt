@@ -61,6 +61,15 @@ target_include_directories(rbcx_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rbcx_scene PUBLIC rbcx_sim PRIVATE tomlplusplus::tomlplusplus)
 rbcx_target_defaults(rbcx_scene)
 
+# Results files: HDF5 (C API) and the XDMF index ParaView opens.
+find_package(HDF5 REQUIRED COMPONENTS C)
+add_library(rbcx_io STATIC
+  io/results.cpp)
+target_include_directories(rbcx_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
+target_link_libraries(rbcx_io PUBLIC rbcx_membrane ${HDF5_C_LIBRARIES})
+target_compile_definitions(rbcx_io PUBLIC ${HDF5_C_DEFINITIONS})
+rbcx_target_defaults(rbcx_io)
+
 # Measurements shared by `rbcx bench` and the Google Benchmark targets.
 add_library(rbcx_perf STATIC
   bench/stream.cpp
@@ -72,7 +81,8 @@ rbcx_target_defaults(rbcx_perf)
 add_executable(rbcx
   app/main.cpp
   app/cmd_bench.cpp
-  app/cmd_check.cpp)
+  app/cmd_check.cpp
+  app/cmd_run.cpp)
 target_compile_definitions(rbcx PRIVATE RBCX_VERSION="${PROJECT_VERSION}")
-target_link_libraries(rbcx PRIVATE rbcx_perf rbcx_scene)
+target_link_libraries(rbcx PRIVATE rbcx_perf rbcx_scene rbcx_io)
 rbcx_target_defaults(rbcx)

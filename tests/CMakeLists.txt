@@ -42,3 +42,13 @@ set(RBCX_TEST_LIBS rbcx_scene)
 rbcx_test(test_scene_fast fast
   scene/test_scene.cpp)
 target_compile_definitions(test_scene_fast PRIVATE RBCX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+set(RBCX_TEST_LIBS rbcx_io)
+rbcx_test(test_io_fast fast
+  io/test_results.cpp)
+
+set(RBCX_TEST_LIBS "")
+rbcx_test(test_cli_fast fast
+  app/test_cli.cpp)
+target_compile_definitions(test_cli_fast PRIVATE RBCX_BINARY="$<TARGET_FILE:rbcx>" RBCX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_cli_fast rbcx)

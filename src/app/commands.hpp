@@ -7,6 +7,7 @@ namespace rbcx::app {
 // Each returns the process exit code; argv[0] is the subcommand's name.
 int cmd_bench(int argc, char** argv);
 int cmd_check(int argc, char** argv);
+int cmd_run(int argc, char** argv);
 
 // Thrown for bad command-line input; main() prints it with the usage hint and exits 2.
 struct UsageError {

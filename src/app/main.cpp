@@ -16,6 +16,8 @@ struct Command {
 
 // The one list of subcommands: --help, dispatch and error messages all read it.
 constexpr Command commands[] = {
+    {"run", "simulate a scene: `rbcx run SCENE [--set k=v]... [--out DIR]` -> results.h5, results.xdmf",
+     rbcx::app::cmd_run},
     {"check", "what a scene becomes in lattice units, its validity and cost, without running",
      rbcx::app::cmd_check},
     {"bench", "measure speed: `rbcx bench lattice` (MLUPS and memory roofline)", rbcx::app::cmd_bench},

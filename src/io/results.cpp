@@ -1,0 +1,221 @@
+#include "io/results.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+namespace rbcx::io {
+
+namespace {
+const char* series_names[6] = {"t_star", "D_xy", "theta_deg", "marker_angle_deg", "volume_rel", "area_rel"};
+
+void check(herr_t e, const char* what) {
+  if (e < 0) throw std::runtime_error(std::string("HDF5: ") + what + " failed");
+}
+hid_t check_id(hid_t id, const char* what) {
+  if (id < 0) throw std::runtime_error(std::string("HDF5: ") + what + " failed");
+  return id;
+}
+
+void attr_double(hid_t obj, const char* name, double v) {
+  hid_t sp = H5Screate(H5S_SCALAR);
+  hid_t a = H5Aexists(obj, name) > 0 ? H5Aopen(obj, name, H5P_DEFAULT)
+                                      : H5Acreate2(obj, name, H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, H5P_DEFAULT);
+  check(H5Awrite(a, H5T_NATIVE_DOUBLE, &v), name);
+  H5Aclose(a);
+  H5Sclose(sp);
+}
+void attr_long(hid_t obj, const char* name, long v) {
+  hid_t sp = H5Screate(H5S_SCALAR);
+  hid_t a = H5Aexists(obj, name) > 0 ? H5Aopen(obj, name, H5P_DEFAULT)
+                                      : H5Acreate2(obj, name, H5T_NATIVE_LONG, sp, H5P_DEFAULT, H5P_DEFAULT);
+  check(H5Awrite(a, H5T_NATIVE_LONG, &v), name);
+  H5Aclose(a);
+  H5Sclose(sp);
+}
+void attr_ints(hid_t obj, const char* name, const int* v, hsize_t n) {
+  hid_t sp = H5Screate_simple(1, &n, nullptr);
+  hid_t a = H5Acreate2(obj, name, H5T_NATIVE_INT, sp, H5P_DEFAULT, H5P_DEFAULT);
+  check(H5Awrite(a, H5T_NATIVE_INT, v), name);
+  H5Aclose(a);
+  H5Sclose(sp);
+}
+void attr_string(hid_t obj, const char* name, const std::string& v) {
+  hid_t t = H5Tcopy(H5T_C_S1);
+  H5Tset_size(t, v.size() + 1);
+  H5Tset_strpad(t, H5T_STR_NULLTERM);
+  hid_t sp = H5Screate(H5S_SCALAR);
+  hid_t a = H5Acreate2(obj, name, t, sp, H5P_DEFAULT, H5P_DEFAULT);
+  check(H5Awrite(a, t, v.c_str()), name);
+  H5Aclose(a);
+  H5Sclose(sp);
+  H5Tclose(t);
+}
+
+// An extendible dataset of `rank` dims whose first dimension grows.
+hid_t extendible(hid_t parent, const char* name, int rank, const hsize_t* chunk, const hsize_t* tail) {
+  hsize_t dims[3] = {0, 0, 0}, maxd[3] = {H5S_UNLIMITED, 0, 0};
+  for (int r = 1; r < rank; ++r) dims[r] = maxd[r] = tail[r - 1];
+  hid_t sp = H5Screate_simple(rank, dims, maxd);
+  hid_t pl = H5Pcreate(H5P_DATASET_CREATE);
+  H5Pset_chunk(pl, rank, chunk);
+  hid_t d = check_id(H5Dcreate2(parent, name, H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, pl, H5P_DEFAULT), name);
+  H5Pclose(pl);
+  H5Sclose(sp);
+  return d;
+}
+
+// Appends `count` rows (each of `row` doubles) at row index `at`.
+void append_rows(hid_t d, int rank, long at, const hsize_t* tail, const double* data) {
+  hsize_t dims[3] = {static_cast<hsize_t>(at + 1), 0, 0}, start[3] = {static_cast<hsize_t>(at), 0, 0},
+          count[3] = {1, 0, 0};
+  for (int r = 1; r < rank; ++r) dims[r] = count[r] = tail[r - 1];
+  check(H5Dset_extent(d, dims), "extend");
+  hid_t fs = H5Dget_space(d);
+  H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, nullptr, count, nullptr);
+  hid_t ms = H5Screate_simple(rank, count, nullptr);
+  check(H5Dwrite(d, H5T_NATIVE_DOUBLE, ms, fs, H5P_DEFAULT, data), "append");
+  H5Sclose(ms);
+  H5Sclose(fs);
+}
+}  // namespace
+
+ResultsWriter::ResultsWriter(const std::string& path, const RunInfo& info, const membrane::Mesh& ref)
+    : path_(path), partial_(path + ".partial"), nodes_(ref.size()) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors come back as exceptions with context
+  file_ = H5Fcreate(partial_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (file_ < 0) throw std::runtime_error("cannot create results file " + partial_);
+  attr_double(file_, "G", info.G);
+  attr_double(file_, "Re", info.Re);
+  attr_double(file_, "C", info.C);
+  attr_double(file_, "theta0_deg", info.theta0_deg);
+  attr_long(file_, "mesh_level", info.mesh_level);
+  attr_long(file_, "mesh_nodes", info.mesh_nodes);
+  attr_double(file_, "R_lattice", info.R_lattice);
+  attr_double(file_, "tau", info.tau);
+  attr_ints(file_, "lattice_shape", info.lattice_shape, 3);
+  attr_long(file_, "steps", 0);
+  attr_double(file_, "wall_seconds", 0.0);
+  attr_long(file_, "threads", info.threads);
+  attr_string(file_, "scene_toml", info.scene_toml);
+  attr_string(file_, "rbcx_version", info.rbcx_version);
+
+  hid_t mesh = H5Gcreate2(file_, "mesh", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  {
+    std::vector<int> tri;
+    for (const auto& t : ref.triangles) tri.insert(tri.end(), t.begin(), t.end());
+    hsize_t d[2] = {ref.triangles.size(), 3};
+    hid_t sp = H5Screate_simple(2, d, nullptr);
+    hid_t ds = H5Dcreate2(mesh, "triangles", H5T_NATIVE_INT, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    check(H5Dwrite(ds, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, tri.data()), "mesh/triangles");
+    H5Dclose(ds);
+    H5Sclose(sp);
+    d[0] = static_cast<hsize_t>(ref.size());
+    sp = H5Screate_simple(2, d, nullptr);
+    ds = H5Dcreate2(mesh, "reference", H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    // Eigen's Matrix3Xd is column-major 3 x Nn: exactly Nn x 3 row-major.
+    check(H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, ref.nodes.data()), "mesh/reference");
+    H5Dclose(ds);
+    H5Sclose(sp);
+  }
+  H5Gclose(mesh);
+
+  hid_t ts = H5Gcreate2(file_, "timeseries", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const hsize_t chunk1[1] = {256};
+  for (int k = 0; k < 6; ++k) series_[k] = extendible(ts, series_names[k], 1, chunk1, nullptr);
+  H5Gclose(ts);
+  hid_t sn = H5Gcreate2(file_, "snapshots", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  snap_t_ = extendible(sn, "t_star", 1, chunk1, nullptr);
+  const hsize_t tail[2] = {static_cast<hsize_t>(nodes_), 3};
+  const hsize_t chunk3[3] = {1, static_cast<hsize_t>(nodes_), 3};
+  snap_x_ = extendible(sn, "positions", 3, chunk3, tail);
+  H5Gclose(sn);
+  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+}
+
+ResultsWriter::~ResultsWriter() {
+  try {
+    finish();
+  } catch (...) {
+  }
+}
+
+void ResultsWriter::append(const Sample& s) {
+  const double v[6] = {s.t_star, s.D_xy, s.theta_deg, s.marker_angle_deg, s.volume_rel, s.area_rel};
+  for (int k = 0; k < 6; ++k) append_rows(series_[k], 1, n_samples_, nullptr, &v[k]);
+  ++n_samples_;
+  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+}
+
+void ResultsWriter::snapshot(double t, const membrane::Points& x) {
+  append_rows(snap_t_, 1, n_snapshots_, nullptr, &t);
+  const hsize_t tail[2] = {static_cast<hsize_t>(nodes_), 3};
+  append_rows(snap_x_, 3, n_snapshots_, tail, x.data());
+  ++n_snapshots_;
+  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+}
+
+void ResultsWriter::progress(long steps, double wall) {
+  attr_long(file_, "steps", steps);
+  attr_double(file_, "wall_seconds", wall);
+}
+
+void ResultsWriter::finish() {
+  if (finished_ || file_ < 0) return;
+  finished_ = true;
+  for (hid_t d : series_) H5Dclose(d);
+  H5Dclose(snap_t_);
+  H5Dclose(snap_x_);
+  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+  H5Fclose(file_);
+  file_ = -1;
+  if (std::rename(partial_.c_str(), path_.c_str()) != 0)
+    throw std::runtime_error("cannot rename " + partial_ + " to " + path_);
+}
+
+std::vector<double> read_snapshot_times(const std::string& h5) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  hid_t f = H5Fopen(h5.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) throw std::runtime_error(h5 + ": not an HDF5 file, or missing");
+  hid_t d = H5Dopen2(f, "/snapshots/t_star", H5P_DEFAULT);
+  if (d < 0) {
+    H5Fclose(f);
+    throw std::runtime_error(h5 + ": no /snapshots/t_star (not an rbcx results file?)");
+  }
+  hid_t sp = H5Dget_space(d);
+  hsize_t n = 0;
+  H5Sget_simple_extent_dims(sp, &n, nullptr);
+  std::vector<double> t(n);
+  if (n) H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, t.data());
+  H5Sclose(sp);
+  H5Dclose(d);
+  H5Fclose(f);
+  return t;
+}
+
+void write_xdmf(const std::string& xdmf, const std::string& h5, int nodes, int triangles, const std::vector<double>& t) {
+  const std::string tmp = xdmf + ".partial";
+  {
+    std::ofstream o(tmp);
+    o << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
+      << "<Grid Name=\"membrane\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      o << "  <Grid Name=\"t" << k << "\" GridType=\"Uniform\">\n"
+        << "    <Time Value=\"" << t[k] << "\"/>\n"
+        << "    <Topology TopologyType=\"Triangle\" NumberOfElements=\"" << triangles << "\">\n"
+        << "      <DataItem Dimensions=\"" << triangles << " 3\" NumberType=\"Int\" Format=\"HDF\">" << h5
+        << ":/mesh/triangles</DataItem>\n    </Topology>\n"
+        << "    <Geometry GeometryType=\"XYZ\">\n"
+        << "      <DataItem ItemType=\"HyperSlab\" Dimensions=\"" << nodes << " 3\" Type=\"HyperSlab\">\n"
+        << "        <DataItem Dimensions=\"3 3\" Format=\"XML\">" << k << " 0 0  1 1 1  1 " << nodes << " 3</DataItem>\n"
+        << "        <DataItem Dimensions=\"" << t.size() << " " << nodes << " 3\" NumberType=\"Float\" Precision=\"8\" "
+        << "Format=\"HDF\">" << h5 << ":/snapshots/positions</DataItem>\n"
+        << "      </DataItem>\n    </Geometry>\n  </Grid>\n";
+    }
+    o << "</Grid>\n</Domain>\n</Xdmf>\n";
+    if (!o) throw std::runtime_error("cannot write " + tmp);
+  }
+  if (std::rename(tmp.c_str(), xdmf.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp);
+}
+
+}  // namespace rbcx::io

@@ -1,0 +1,71 @@
+#pragma once
+// The results file of a run (HDF5). Names are an interface, documented in the README:
+//   root attributes  G, Re, C, theta0_deg, mesh_level, mesh_nodes, R_lattice, tau,
+//                    lattice_shape (nx, ny, nz), steps, wall_seconds, threads, scene_toml,
+//                    rbcx_version
+//   /timeseries/{t_star, D_xy, theta_deg, marker_angle_deg, volume_rel, area_rel}   (1-D, equal
+//                    length, appended and flushed at every output so a killed run keeps them)
+//   /mesh/triangles (Nt x 3, int), /mesh/reference (Nn x 3)
+//   /snapshots/t_star (Ns), /snapshots/positions (Ns x Nn x 3): positions in units of R
+//                    relative to the box centre, t* = gammadot t
+// The file is written as PATH.partial and renamed to PATH when the run ends (also on Ctrl-C),
+// so an older complete file is never replaced by half a new one.
+#include <hdf5.h>
+
+#include <string>
+#include <vector>
+
+#include "membrane/mesh.hpp"
+
+namespace rbcx::io {
+
+struct RunInfo {
+  double G = 0, Re = 0, C = 0, theta0_deg = 0;
+  int mesh_level = 0, mesh_nodes = 0;
+  double R_lattice = 0, tau = 0;
+  int lattice_shape[3] = {0, 0, 0};
+  int threads = 1;
+  std::string scene_toml, rbcx_version;
+};
+
+struct Sample {
+  double t_star, D_xy, theta_deg, marker_angle_deg, volume_rel, area_rel;
+};
+
+class ResultsWriter {
+ public:
+  // Creates PATH.partial with the root attributes and the mesh. Throws std::runtime_error.
+  ResultsWriter(const std::string& path, const RunInfo& info, const membrane::Mesh& reference_in_R);
+  ~ResultsWriter();
+  ResultsWriter(const ResultsWriter&) = delete;
+  ResultsWriter& operator=(const ResultsWriter&) = delete;
+
+  void append(const Sample& s);
+  // positions_in_R: 3 x Nn, in units of R relative to the box centre.
+  void snapshot(double t_star, const membrane::Points& positions_in_R);
+  void progress(long steps, double wall_seconds);
+  // Flushes, closes and renames PATH.partial to PATH. Idempotent.
+  void finish();
+
+  long samples() const { return n_samples_; }
+  long snapshots() const { return n_snapshots_; }
+
+ private:
+  std::string path_, partial_;
+  hid_t file_ = -1;
+  hid_t series_[6] = {-1, -1, -1, -1, -1, -1};
+  hid_t snap_t_ = -1, snap_x_ = -1;
+  long n_samples_ = 0, n_snapshots_ = 0;
+  int nodes_ = 0;
+  bool finished_ = false;
+};
+
+// The XDMF file next to a results file: ParaView's default reader opens it as a time series
+// of the membrane (triangles and the snapshot positions, by reference into the HDF5 file).
+void write_xdmf(const std::string& xdmf_path, const std::string& h5_name, int nodes, int triangles,
+                const std::vector<double>& t_star);
+
+// Reads /snapshots/t_star of a finished results file (for XDMF and renderers).
+std::vector<double> read_snapshot_times(const std::string& h5_path);
+
+}  // namespace rbcx::io

@@ -1,0 +1,79 @@
+// The rbcx command line, end to end: exit codes, messages and files.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+namespace {
+struct Result {
+  int code;
+  std::string out;
+};
+// Runs rbcx with arguments, stdout and stderr together.
+Result rbcx(const std::string& args) {
+  const std::string cmd = std::string(RBCX_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 512> buf;
+  while (fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int status = pclose(p);
+  return {WEXITSTATUS(status), out};
+}
+const std::string scenes = std::string(RBCX_SOURCE_DIR) + "/assets/scenes/";
+}  // namespace
+
+TEST(Cli, HelpListsTheSubcommands) {
+  const Result r = rbcx("--help");
+  EXPECT_EQ(r.code, 0);
+  for (const char* c : {"run", "check", "bench"}) EXPECT_THAT(r.out, HasSubstr(std::string("  ") + c));
+}
+
+TEST(Cli, UnknownCommandAndOptionAreUsageErrors) {
+  EXPECT_EQ(rbcx("fly").code, 2);
+  const Result r = rbcx("check " + scenes + "validation_G0.2.toml --fast");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.out, HasSubstr("unknown option '--fast'"));
+}
+
+TEST(Cli, CheckPrintsLatticeParametersAndWarnsWithTheKeyToChange) {
+  Result r = rbcx("check " + scenes + "validation_G0.2.toml");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_THAT(r.out, HasSubstr("tau = 1"));
+  EXPECT_THAT(r.out, HasSubstr("Es dt/(mu dx)"));
+  EXPECT_THAT(r.out, HasSubstr("per t*"));
+  EXPECT_THAT(r.out, HasSubstr("ok: inside the method's validity"));
+  r = rbcx("check " + scenes + "tumbling_G0.0005.toml --set flow.Re=0.1");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_THAT(r.out, HasSubstr("warning: flow.Re = 0.1 makes Es dt/(mu dx)"));
+  EXPECT_THAT(r.out, HasSubstr("flow.Re = \"auto\""));
+}
+
+TEST(Cli, BadSceneFailsBeforeAnySimulation) {
+  const fs::path dir = fs::temp_directory_path() / "rbcx_cli_bad";
+  fs::remove_all(dir);
+  const Result r = rbcx("run " + scenes + "validation_G0.2.toml --set cell.mesh_level=9 --out " + dir.string());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.out, HasSubstr("cell.mesh_level must be an integer 0..5"));
+  EXPECT_FALSE(fs::exists(dir));
+  EXPECT_EQ(rbcx("run /no/such/scene.toml").code, 1);
+}
+
+TEST(Cli, RunWritesResultsAndXdmf) {
+  const fs::path dir = fs::temp_directory_path() / "rbcx_cli_run";
+  fs::remove_all(dir);
+  const Result r = rbcx("run " + scenes + "capsule_skalak_G0.01.toml --set cell.mesh_level=2 --set domain.resolution=4 "
+                        "--set run.t_end=0.2 --set run.snapshot_every=0.1 --out " + dir.string());
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("done: t* = 0.2"));
+  EXPECT_THAT(r.out, HasSubstr("5 samples, 3 snapshots"));
+  EXPECT_TRUE(fs::exists(dir / "results.h5"));
+  EXPECT_TRUE(fs::exists(dir / "results.xdmf"));
+  EXPECT_FALSE(fs::exists(dir / "results.h5.partial"));
+  fs::remove_all(dir);
+}

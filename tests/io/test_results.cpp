@@ -1,0 +1,100 @@
+// The results file: the documented names, equal-length series, and no half file replacing a
+// whole one.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "io/results.hpp"
+#include "membrane/shapes.hpp"
+
+using namespace rbcx;
+namespace fs = std::filesystem;
+
+namespace {
+long length(hid_t f, const char* name) {
+  hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
+  if (d < 0) return -1;
+  hid_t sp = H5Dget_space(d);
+  hsize_t dims[3] = {0, 0, 0};
+  H5Sget_simple_extent_dims(sp, dims, nullptr);
+  H5Sclose(sp);
+  H5Dclose(d);
+  return static_cast<long>(dims[0]);
+}
+double attr(hid_t f, const char* name) {
+  double v = -1;
+  hid_t a = H5Aopen(f, name, H5P_DEFAULT);
+  H5Aread(a, H5T_NATIVE_DOUBLE, &v);
+  H5Aclose(a);
+  return v;
+}
+}  // namespace
+
+TEST(Results, WritesTheDocumentedLayout) {
+  const fs::path dir = fs::temp_directory_path() / "rbcx_results_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string path = (dir / "results.h5").string();
+  membrane::CellSpec s;
+  s.level = 2;
+  const membrane::Cell c = membrane::make_cell(s);
+  {
+    io::RunInfo info;
+    info.G = 0.2;
+    info.mesh_nodes = c.mesh.size();
+    info.scene_toml = "[flow]\nG = 0.2\n";
+    io::ResultsWriter w(path, info, c.mesh);
+    for (int k = 0; k < 5; ++k) w.append({0.1 * k, 0.01 * k, 45.0 - k, 3.0 * k, 1.0, 1.0});
+    w.snapshot(0.0, c.mesh.nodes);
+    w.snapshot(0.4, c.mesh.nodes * 1.01);
+    w.progress(1234, 5.5);
+    EXPECT_TRUE(fs::exists(path + ".partial"));
+    EXPECT_FALSE(fs::exists(path));  // not under its final name until complete
+    w.finish();
+  }
+  EXPECT_TRUE(fs::exists(path));
+  EXPECT_FALSE(fs::exists(path + ".partial"));
+  hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  for (const char* n : {"/timeseries/t_star", "/timeseries/D_xy", "/timeseries/theta_deg",
+                        "/timeseries/marker_angle_deg", "/timeseries/volume_rel", "/timeseries/area_rel"})
+    EXPECT_EQ(length(f, n), 5) << n;
+  EXPECT_EQ(length(f, "/snapshots/t_star"), 2);
+  EXPECT_EQ(length(f, "/snapshots/positions"), 2);
+  EXPECT_EQ(length(f, "/mesh/triangles"), 320);
+  EXPECT_EQ(length(f, "/mesh/reference"), 162);
+  EXPECT_DOUBLE_EQ(attr(f, "G"), 0.2);
+  EXPECT_DOUBLE_EQ(attr(f, "wall_seconds"), 5.5);
+  for (const char* a : {"Re", "C", "theta0_deg", "mesh_level", "mesh_nodes", "R_lattice", "tau", "lattice_shape",
+                        "steps", "threads", "scene_toml", "rbcx_version"})
+    EXPECT_GT(H5Aexists(f, a), 0) << a;
+  // Snapshot positions are stored node by node (Nn x 3 per snapshot), as the reference is.
+  double p[3];
+  hid_t d = H5Dopen2(f, "/snapshots/positions", H5P_DEFAULT);
+  hid_t fsp = H5Dget_space(d);
+  const hsize_t start[3] = {1, 7, 0}, count[3] = {1, 1, 3};
+  H5Sselect_hyperslab(fsp, H5S_SELECT_SET, start, nullptr, count, nullptr);
+  hid_t msp = H5Screate_simple(3, count, nullptr);
+  H5Dread(d, H5T_NATIVE_DOUBLE, msp, fsp, H5P_DEFAULT, p);
+  for (int a = 0; a < 3; ++a) EXPECT_DOUBLE_EQ(p[a], 1.01 * c.mesh.nodes(a, 7));
+  H5Sclose(msp);
+  H5Sclose(fsp);
+  H5Dclose(d);
+  H5Fclose(f);
+  EXPECT_EQ(io::read_snapshot_times(path), (std::vector<double>{0.0, 0.4}));
+  fs::remove_all(dir);
+}
+
+TEST(Results, ReadingAForeignFileIsAClearError) {
+  const fs::path p = fs::temp_directory_path() / "rbcx_not_hdf5.h5";
+  std::ofstream(p) << "hello";
+  try {
+    io::read_snapshot_times(p.string());
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("not an HDF5 file"), std::string::npos);
+  }
+  fs::remove(p);
+}
