@@ -23,7 +23,7 @@ struct Scene {
   std::string shape = "biconcave";
   double aspect = 0.5;
   std::string law = "skalak";
-  double C = 1.0;
+  double C = 10.0;  // the seed does not state C; 10 keeps RBC area changes to a few percent
   double bending = 0.0;
   int mesh_level = 4;
   double theta0_deg = 45.0;
