@@ -48,6 +48,7 @@ rbcx_target_defaults(rbcx_coupling)
 add_library(rbcx_sim STATIC
   sim/units.cpp
   sim/diagnostics.cpp
+  sim/regime.cpp
   sim/simulation.cpp)
 target_include_directories(rbcx_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rbcx_sim PUBLIC rbcx_coupling)

@@ -34,9 +34,11 @@ rbcx_test(test_membrane_fast fast
 set(RBCX_TEST_LIBS rbcx_sim)
 rbcx_test(test_coupling_fast fast
   coupling/test_ib.cpp
-  sim/test_units_diagnostics.cpp)
+  sim/test_units_diagnostics.cpp
+  sim/test_regime.cpp)
 rbcx_test(test_sim_validation validation
-  sim/test_capsule.cpp)
+  sim/test_capsule.cpp
+  sim/test_capsule_neohookean.cpp)
 
 set(RBCX_TEST_LIBS rbcx_scene)
 rbcx_test(test_scene_fast fast

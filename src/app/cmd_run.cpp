@@ -15,6 +15,7 @@
 #include "app/commands.hpp"
 #include "io/results.hpp"
 #include "scene/scene.hpp"
+#include "sim/regime.hpp"
 #include "sim/simulation.hpp"
 
 namespace rbcx::app {
@@ -97,8 +98,12 @@ int cmd_run(int argc, char** argv) {
               run.cell().mesh.size(), total_steps, sc.t_end, h5.c_str());
   std::fflush(stdout);
 
+  std::vector<double> ts, thetas, markers;  // for the regime at the end
   auto record = [&](bool snapshot) {
     const sim::Diagnostics d = run.diagnostics();
+    ts.push_back(d.t_star);
+    thetas.push_back(d.section.theta_deg);
+    markers.push_back(d.marker_angle_deg);
     results.append({d.t_star, d.section.D_xy, d.section.theta_deg, d.marker_angle_deg, d.volume_rel, d.area_rel});
     if (snapshot) {
       membrane::Points x = (run.positions().array() - centre) / sc.resolution;
@@ -150,6 +155,10 @@ int cmd_run(int argc, char** argv) {
   }
   const double wall = std::chrono::duration<double>(clock::now() - t0).count();
   results.progress(run.steps(), wall);
+  const sim::Regime regime = sim::classify(ts, thetas, markers);
+  results.attribute("regime", sim::name(regime.motion));
+  results.attribute("regime_period", regime.period);
+  results.attribute("regime_amplitude_deg", regime.amplitude_deg);
   results.finish();
   io::write_xdmf(out + "/results.xdmf", "results.h5", run.cell().mesh.size(),
                  static_cast<int>(run.cell().mesh.triangles.size()), io::read_snapshot_times(h5));
@@ -161,6 +170,13 @@ int cmd_run(int argc, char** argv) {
   std::printf("done: t* = %g in %s (%ld steps, %.0f steps/s); %ld samples, %ld snapshots\n", run.t_star(),
               clock_text(wall).c_str(), run.steps(), run.steps() / std::max(wall, 1e-9), results.samples(),
               results.snapshots());
+  if (regime.motion == sim::Motion::tumbling)
+    std::printf("regime: tumbling, half-turn period %.3g t*\n", regime.period);
+  else if (regime.motion == sim::Motion::swinging)
+    std::printf("regime: swinging, period %.3g t*, inclination %.1f +- %.1f deg\n", regime.period, regime.mean_deg,
+                regime.amplitude_deg);
+  else
+    std::printf("regime: undetermined (two periods not yet seen)\n");
   return 0;
 }
 

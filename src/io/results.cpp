@@ -160,6 +160,12 @@ void ResultsWriter::progress(long steps, double wall) {
   attr_double(file_, "wall_seconds", wall);
 }
 
+void ResultsWriter::attribute(const std::string& name, double v) { attr_double(file_, name.c_str(), v); }
+void ResultsWriter::attribute(const std::string& name, const std::string& v) {
+  if (H5Aexists(file_, name.c_str()) > 0) H5Adelete(file_, name.c_str());
+  attr_string(file_, name.c_str(), v);
+}
+
 void ResultsWriter::finish() {
   if (finished_ || file_ < 0) return;
   finished_ = true;

@@ -44,6 +44,9 @@ class ResultsWriter {
   // positions_in_R: 3 x Nn, in units of R relative to the box centre.
   void snapshot(double t_star, const membrane::Points& positions_in_R);
   void progress(long steps, double wall_seconds);
+  // Extra root attributes (additions to the documented set, e.g. the detected regime).
+  void attribute(const std::string& name, double value);
+  void attribute(const std::string& name, const std::string& value);
   // Flushes, closes and renames PATH.partial to PATH. Idempotent.
   void finish();
 
