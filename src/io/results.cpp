@@ -17,22 +17,17 @@ hid_t check_id(hid_t id, const char* what) {
   return id;
 }
 
-void attr_double(hid_t obj, const char* name, double v) {
+// A scalar attribute, created or overwritten.
+template <class V>
+void attr_scalar(hid_t obj, const char* name, hid_t type, V v) {
   hid_t sp = H5Screate(H5S_SCALAR);
-  hid_t a = H5Aexists(obj, name) > 0 ? H5Aopen(obj, name, H5P_DEFAULT)
-                                      : H5Acreate2(obj, name, H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, H5P_DEFAULT);
-  check(H5Awrite(a, H5T_NATIVE_DOUBLE, &v), name);
+  hid_t a = H5Aexists(obj, name) > 0 ? H5Aopen(obj, name, H5P_DEFAULT) : H5Acreate2(obj, name, type, sp, H5P_DEFAULT, H5P_DEFAULT);
+  check(H5Awrite(a, type, &v), name);
   H5Aclose(a);
   H5Sclose(sp);
 }
-void attr_long(hid_t obj, const char* name, long v) {
-  hid_t sp = H5Screate(H5S_SCALAR);
-  hid_t a = H5Aexists(obj, name) > 0 ? H5Aopen(obj, name, H5P_DEFAULT)
-                                      : H5Acreate2(obj, name, H5T_NATIVE_LONG, sp, H5P_DEFAULT, H5P_DEFAULT);
-  check(H5Awrite(a, H5T_NATIVE_LONG, &v), name);
-  H5Aclose(a);
-  H5Sclose(sp);
-}
+void attr_double(hid_t obj, const char* name, double v) { attr_scalar(obj, name, H5T_NATIVE_DOUBLE, v); }
+void attr_long(hid_t obj, const char* name, long v) { attr_scalar(obj, name, H5T_NATIVE_LONG, v); }
 void attr_ints(hid_t obj, const char* name, const int* v, hsize_t n) {
   hid_t sp = H5Screate_simple(1, &n, nullptr);
   hid_t a = H5Acreate2(obj, name, H5T_NATIVE_INT, sp, H5P_DEFAULT, H5P_DEFAULT);
