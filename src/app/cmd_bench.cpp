@@ -8,6 +8,7 @@
 
 #include "app/commands.hpp"
 #include "bench/lattice_bench.hpp"
+#include "bench/step_bench.hpp"
 #include "bench/stream.hpp"
 
 namespace rbcx::app {
@@ -123,16 +124,83 @@ int bench_lattice_cmd(int argc, char** argv) {
   return 0;
 }
 
+const char* step_usage =
+    "usage: rbcx bench step [--levels 2,3,4,5] [--seconds S] [--json]\n"
+    "Times one coupled step of a biconcave cell (G = 0.2) for each mesh level on its matching\n"
+    "lattice (mean mesh edge = dx, box 10 R), split into membrane forces, spreading,\n"
+    "interpolation, node update and lattice, with and without bending, next to the bare lattice of\n"
+    "the same box (nothing but the fluid), plus one diagnostics call.\n";
+
+int bench_step_cmd(int argc, char** argv) {
+  std::vector<int> levels{2, 3, 4, 5};
+  double seconds = 1.0;
+  bool json = false;
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    auto value = [&]() -> std::string {
+      if (a + 1 >= argc) throw UsageError{"bench", arg + " needs a value"};
+      return argv[++a];
+    };
+    if (arg == "--help" || arg == "-h") {
+      std::fputs(step_usage, stdout);
+      return 0;
+    } else if (arg == "--json") {
+      json = true;
+    } else if (arg == "--levels") {
+      levels = int_list("--levels", value(), 2, 5);
+    } else if (arg == "--seconds") {
+      const std::string v = value();
+      char* end = nullptr;
+      seconds = std::strtod(v.c_str(), &end);
+      if (*end != '\0' || !(seconds > 0.0) || seconds > 600.0)
+        throw UsageError{"bench", "--seconds takes a number in (0, 600], got '" + v + "'"};
+    } else {
+      throw UsageError{"bench", "unknown option '" + arg + "' for `bench step`"};
+    }
+  }
+  if (!json)
+    std::printf("%5s %6s %5s %4s %9s %9s %9s %9s %9s %9s %9s %8s %7s\n", "level", "nodes", "box", "bend", "membr ms",
+                "spread", "interp", "move", "lattice", "step ms", "bare ms", "diag ms", "others");
+  std::vector<perf::StepBenchResult> rs;
+  for (int l : levels)
+    for (bool bend : {false, true}) {
+      const perf::StepBenchResult r = perf::bench_step(l, bend, seconds);
+      rs.push_back(r);
+      if (!json)
+        std::printf("%5d %6d %4d^3 %4s %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %8.3f %6.1f%%\n", r.level, r.nodes, r.n,
+                    bend ? "yes" : "no", r.membrane_ms, r.spread_ms, r.interpolate_ms, r.move_ms, r.lattice_ms, r.step_ms,
+                    r.bare_lattice_ms, r.diagnostics_ms, 100.0 * r.non_lattice_fraction);
+      std::fflush(stdout);
+    }
+  if (json) {
+    std::printf("[\n");
+    for (std::size_t k = 0; k < rs.size(); ++k) {
+      const auto& r = rs[k];
+      std::printf("  {\"level\": %d, \"nodes\": %d, \"lattice\": %d, \"bending\": %s, \"steps\": %ld, "
+                  "\"membrane_ms\": %.4f, \"spread_ms\": %.4f, \"interpolate_ms\": %.4f, \"move_ms\": %.4f, "
+                  "\"lattice_ms\": %.4f, \"step_ms\": %.4f, \"bare_lattice_ms\": %.4f, \"diagnostics_ms\": %.4f, "
+                  "\"non_lattice_fraction\": %.4f}%s\n",
+                  r.level, r.nodes, r.n, r.bending ? "true" : "false", r.steps, r.membrane_ms, r.spread_ms,
+                  r.interpolate_ms, r.move_ms, r.lattice_ms, r.step_ms, r.bare_lattice_ms, r.diagnostics_ms,
+                  r.non_lattice_fraction, k + 1 < rs.size() ? "," : "");
+    }
+    std::printf("]\n");
+  }
+  return 0;
+}
+
 }  // namespace
 
 int cmd_bench(int argc, char** argv) {
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
-    std::fputs("usage: rbcx bench <what> [options]\n  lattice   the D3Q19 step against the memory roofline\n",
+    std::fputs("usage: rbcx bench <what> [options]\n  lattice   the D3Q19 step against the memory roofline\n"
+               "  step      one coupled step split into its parts, per mesh level\n",
                argc < 2 ? stderr : stdout);
     return argc < 2 ? 2 : 0;
   }
   if (!std::strcmp(argv[1], "lattice")) return bench_lattice_cmd(argc - 1, argv + 1);
-  throw UsageError{"bench", std::string("unknown benchmark '") + argv[1] + "'; available: lattice"};
+  if (!std::strcmp(argv[1], "step")) return bench_step_cmd(argc - 1, argv + 1);
+  throw UsageError{"bench", std::string("unknown benchmark '") + argv[1] + "'; available: lattice, step"};
 }
 
 }  // namespace rbcx::app

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <new>
 #include <stdexcept>
+#include <vector>
 
 #include "lattice/collide.hpp"
 #include "lattice/sweep.hpp"
@@ -192,16 +193,34 @@ Macro Lattice<T>::macro(int x, int y, int z) const {
   return m;
 }
 
+// Total mass without visiting cells one by one: every stored real slot is read by exactly one
+// cell at the next collision (wall bounces read their own cell's slot, and their Ladd terms
+// cancel between +x and -x), except, after an odd step, the values parked in the x ghosts,
+// which replace the real edge slots they stand for. Row sums are added in order, so the result
+// does not depend on the thread count.
 template <class T>
 double Lattice<T>::mass() const {
+  const int rows = p_.ny * p_.nz;
+  std::vector<double> row_sum(static_cast<std::size_t>(rows), 0.0);
+  const bool ghosts_hold_values = steps_ % 2 == 0 && steps_ > 0;
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (int r = 0; r < rows; ++r) {
+    const int y = r % p_.ny, z = r / p_.ny;
+    const std::size_t base = index(0, y, z);
+    double s = 0.0;
+    for (int i = 0; i < Q; ++i) {
+      const T* a = pop(i) + base;
+      for (int x = 0; x < p_.nx; ++x) s += a[x];
+      if (!ghosts_hold_values) continue;
+      const int ys = y - c[i][1];
+      if (p_.walls && (ys < 0 || ys >= p_.ny)) continue;  // refilled by a bounce, not across x
+      if (c[i][0] == 1) s += a[p_.nx] - a[0];
+      if (c[i][0] == -1) s += a[-1] - a[p_.nx - 1];
+    }
+    row_sum[r] = s;
+  }
   double dm = 0.0;
-  double h[Q];
-  for (int z = 0; z < p_.nz; ++z)
-    for (int y = 0; y < p_.ny; ++y)
-      for (int x = 0; x < p_.nx; ++x) {
-        shifted_populations(x, y, z, h);
-        for (int i = 0; i < Q; ++i) dm += h[i];
-      }
+  for (double v : row_sum) dm += v;
   return static_cast<double>(n_) + dm;
 }
 

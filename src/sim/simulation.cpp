@@ -1,5 +1,6 @@
 #include "sim/simulation.hpp"
 
+#include <chrono>
 #include <cmath>
 
 namespace rbcx::sim {
@@ -46,13 +47,26 @@ Simulation::Simulation(const RunSetup& s)
 }
 
 void Simulation::step() {
+  using clock = std::chrono::steady_clock;
+  auto seconds = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
+  const auto t0 = clock::now();
   // The reference shape is centred at the origin; the membrane law only sees differences, so
   // the positions can be passed as they are.
   membrane_.forces(X_, F_);
+  const auto t1 = clock::now();
   spreader_.spread(X_, F_, lat_);
+  const auto t2 = clock::now();
   coupling::interpolate(lat_, X_, setup_.kernel, U_);
+  const auto t3 = clock::now();
   X_ += U_;
+  const auto t4 = clock::now();
   lat_.step();
+  const auto t5 = clock::now();
+  times_.membrane += seconds(t0, t1);
+  times_.spread += seconds(t1, t2);
+  times_.interpolate += seconds(t2, t3);
+  times_.move += seconds(t3, t4);
+  times_.lattice += seconds(t4, t5);
 }
 
 void Simulation::run_to(double t) {

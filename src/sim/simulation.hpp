@@ -38,11 +38,20 @@ struct Diagnostics {
   double lattice_mass = 0;         // sum of rho over the box
 };
 
+// Wall-clock seconds spent in each part of the step, summed since construction.
+struct StepTimes {
+  double membrane = 0, spread = 0, interpolate = 0, move = 0, lattice = 0;
+  double total() const { return membrane + spread + interpolate + move + lattice; }
+};
+
 class Simulation {
  public:
   explicit Simulation(const RunSetup& setup);
 
   void step();
+  void run(long n) {
+    for (long k = 0; k < n; ++k) step();
+  }
   // Steps until t* >= t (rounding the number of steps up).
   void run_to(double t_star);
 
@@ -53,6 +62,7 @@ class Simulation {
   const membrane::Points& positions() const { return X_; }  // lattice coordinates
   const lattice::Lattice<double>& lattice() const { return lat_; }
   Diagnostics diagnostics() const;
+  const StepTimes& times() const { return times_; }
 
  private:
   RunSetup setup_;
@@ -63,6 +73,7 @@ class Simulation {
   coupling::Spreader<double> spreader_;
   membrane::Points X_, F_, U_;
   double V0_ = 0, A0_ = 0;
+  StepTimes times_;
 };
 
 }  // namespace rbcx::sim

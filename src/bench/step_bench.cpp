@@ -1,0 +1,78 @@
+#include "bench/step_bench.hpp"
+
+#include <chrono>
+
+#include "lattice/lattice.hpp"
+#include "membrane/shapes.hpp"
+#include "sim/simulation.hpp"
+
+namespace rbcx::perf {
+
+namespace {
+using clock = std::chrono::steady_clock;
+double since(clock::time_point t) { return std::chrono::duration<double>(clock::now() - t).count(); }
+
+// Mean edge of a level's biconcave mesh in units of R (what "match" resolution inverts).
+double mean_edge(int level) {
+  membrane::CellSpec c;
+  c.level = level;
+  const membrane::Cell cell = membrane::make_cell(c);
+  return membrane::quality(cell.mesh.nodes, cell.mesh.triangles).mean_edge;
+}
+}  // namespace
+
+StepBenchResult bench_step(int level, bool bending, double seconds) {
+  sim::RunSetup s;
+  s.flow.G = 0.2;
+  s.flow.Re = 0.1;
+  s.flow.radius = 1.0 / mean_edge(level);
+  s.flow.bending = bending ? 0.01 : 0.0;
+  s.cell.level = level;
+  s.C = 10.0;
+  sim::Simulation run(s);
+  run.run(2);
+  const sim::StepTimes before = run.times();
+  const long s0 = run.steps();
+  const auto t0 = clock::now();
+  while (since(t0) < seconds || run.steps() - s0 < 4) run.step();
+  const long steps = run.steps() - s0;
+  const sim::StepTimes& t = run.times();
+  StepBenchResult r;
+  r.level = level;
+  r.nodes = run.cell().mesh.size();
+  r.n = run.units().n;
+  r.bending = bending;
+  r.steps = steps;
+  const double k = 1e3 / static_cast<double>(steps);
+  r.membrane_ms = (t.membrane - before.membrane) * k;
+  r.spread_ms = (t.spread - before.spread) * k;
+  r.interpolate_ms = (t.interpolate - before.interpolate) * k;
+  r.move_ms = (t.move - before.move) * k;
+  r.lattice_ms = (t.lattice - before.lattice) * k;
+  r.step_ms = r.membrane_ms + r.spread_ms + r.interpolate_ms + r.move_ms + r.lattice_ms;
+  const auto d0 = clock::now();
+  sim::Diagnostics d = run.diagnostics();
+  (void)d;
+  r.diagnostics_ms = since(d0) * 1e3;
+
+  // The same box with nothing but the fluid: walls, no force field.
+  lattice::Params p;
+  p.nx = p.ny = p.nz = r.n;
+  p.tau = run.units().tau;
+  p.collision = lattice::Collision::trt;
+  p.wall_speed = run.units().wall_speed;
+  lattice::Lattice<double> bare(p);
+  bare.init_shear();
+  bare.run(2);
+  long bs = 0;
+  const auto b0 = clock::now();
+  while (since(b0) < seconds * 0.5 || bs < 4) {
+    bare.run(2);
+    bs += 2;
+  }
+  r.bare_lattice_ms = since(b0) * 1e3 / static_cast<double>(bs);
+  r.non_lattice_fraction = (r.step_ms - r.lattice_ms) / r.step_ms;
+  return r;
+}
+
+}  // namespace rbcx::perf
