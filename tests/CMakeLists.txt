@@ -38,7 +38,8 @@ rbcx_test(test_coupling_fast fast
   sim/test_regime.cpp)
 rbcx_test(test_sim_validation validation
   sim/test_capsule.cpp
-  sim/test_capsule_neohookean.cpp)
+  sim/test_capsule_neohookean.cpp
+  sim/test_capsule_bending.cpp)
 
 set(RBCX_TEST_LIBS rbcx_scene)
 rbcx_test(test_scene_fast fast

@@ -16,7 +16,7 @@ double dihedral_angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const 
 }
 
 Bending::Bending(const Mesh& ref, double kappa, BendingReference mode)
-    : tri_(ref.triangles), kb_(2.0 * kappa / std::sqrt(3.0)) {
+    : tri_(ref.triangles), kb_(2.0 * std::sqrt(3.0) * kappa) {
   if (!(kappa >= 0.0) || !std::isfinite(kappa))
     throw std::invalid_argument("bending modulus must be >= 0, got " + std::to_string(kappa));
   // Each directed edge (a, b) belongs to exactly one counter-clockwise triangle; its wing is the

@@ -4,11 +4,15 @@
 // triangles at an edge (positive where the surface is convex), theta0 = 0 (no spontaneous
 // curvature) or the reference shape's own angle.
 //
-// Calibration (reference notes, section 6.2): kb = 2 kappa / sqrt(3) makes kappa the Helfrich
-// modulus (energy kappa/2 int (2H)^2) for the *forces*; it matches Helfrich on a cylinder, which
-// has no Gaussian curvature. Matching the sphere energy 8 pi kappa instead would give ~3x larger
-// forces, because on a closed surface part of the sphere's discrete energy is an effective
-// Gaussian-curvature term that produces no force.
+// Calibration: kb = 2 sqrt(3) kappa, so that kappa is the Helfrich modulus (energy
+// kappa/2 int (2H)^2) for the forces on these icosphere meshes. The reference notes (section 6.2)
+// offer two calibrations a factor 3 apart: the flat / cylinder one, kb = 2 kappa / sqrt(3), and
+// the sphere-energy one, kb = 2 sqrt(3) kappa (about 3.35 kappa on icospheres). The notes' own
+// arbiter, the bending capsule of their section 1.4 (neo-Hookean, Ca = 0.05,
+// kappa / (Es a^2) = 0.0375; published steady D 0.133-0.164, linear theory 0.140), decides it:
+// measured steady D = 0.202 with the cylinder calibration and 0.141 with the sphere one
+// (tests/sim/test_capsule_bending.cpp). With it the sphere's bending energy is 8 pi kappa
+// within 4% at levels 3-5.
 #include <vector>
 
 #include "membrane/gather.hpp"

@@ -97,12 +97,12 @@ TEST(Bending, SphereEnergyConvergesWithLevel) {
     const Mesh s = icosphere(l);
     E[l] = Bending(s, 1.0, BendingReference::flat).energy(s.nodes);
   }
-  // Past the coarse levels the increments shrink (measured 8.64, 8.66, 8.67, 8.68 for levels 2-5).
+  // Past the coarse levels the increments shrink (measured 25.9, 26.0, 26.0, 26.05 for levels 2-5).
   for (int l = 3; l <= 4; ++l) EXPECT_LT(std::abs(E[l + 1] - E[l]), std::abs(E[l] - E[l - 1])) << l;
   EXPECT_LT(std::abs(E[5] - E[4]) / E[5], 0.002);
-  // The force calibration kb = 2 kappa / sqrt(3) gives the sphere (2/sqrt(3)) / 3.35 of Helfrich's
-  // 8 pi kappa, the factor the reference notes (section 6.2) measured on icospheres: 0.345.
-  EXPECT_NEAR(E[5] / (8.0 * M_PI), 2.0 / std::sqrt(3.0) / 3.35, 0.01);
+  // With kb = 2 sqrt(3) kappa the sphere's energy is Helfrich's 8 pi kappa (the reference notes,
+  // section 6.2, find the best coefficient 3.35 kappa on icospheres: 2 sqrt(3) / 3.35 = 1.034).
+  EXPECT_NEAR(E[5] / (8.0 * M_PI), 2.0 * std::sqrt(3.0) / 3.35, 0.01);
 }
 
 TEST(Bending, RefusesNegativeModulus) { EXPECT_THROW(Bending(icosphere(1), -1.0, BendingReference::flat), std::invalid_argument); }
