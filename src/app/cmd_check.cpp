@@ -120,6 +120,15 @@ int cmd_check(int argc, char** argv) {
                   q.mean_edge, s.resolution / q.mean_edge);
     warn.push_back(buf);
   }
+  // The IB kernel widens the cell by about half a lattice spacing (measured: steady D 9% high at
+  // R = 6, 5.6% at R = 8 for a small-deformation capsule), so coarse cells are inaccurate.
+  if (s.resolution < 6.0) {
+    std::snprintf(buf, sizeof buf,
+                  "R = %.3g lattice spacings: the IB kernel's effective radius makes deformations ~%.0f%% too large; "
+                  "use domain.resolution >= 8 (with cell.mesh_level >= 3) for quantitative results",
+                  s.resolution, 100.0 * 0.5 / s.resolution);
+    warn.push_back(buf);
+  }
   for (const std::string& w : warn) std::printf("warning: %s\n", w.c_str());
   if (warn.empty()) std::printf("ok: inside the method's validity\n");
   return 0;
