@@ -49,7 +49,7 @@ TEST(Cli, CheckPrintsLatticeParametersAndWarnsWithTheKeyToChange) {
   EXPECT_THAT(r.out, HasSubstr("per t*"));
   EXPECT_THAT(r.out, HasSubstr("ok: inside the method's validity"));
   r = rbcx("check " + scenes + "validation_G0.2.toml --set cell.mesh_level=2");
-  EXPECT_THAT(r.out, HasSubstr("warning: R = 2.8 lattice spacings"));
+  EXPECT_THAT(r.out, HasSubstr("warning: R = 2.78 lattice spacings"));
   EXPECT_THAT(r.out, HasSubstr("domain.resolution >= 8"));
   r = rbcx("check " + scenes + "tumbling_G0.0005.toml --set flow.Re=0.1");
   EXPECT_EQ(r.code, 0);
