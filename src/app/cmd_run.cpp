@@ -98,21 +98,29 @@ int cmd_run(int argc, char** argv) {
               run.cell().mesh.size(), total_steps, sc.t_end, h5.c_str());
   std::fflush(stdout);
 
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
   std::vector<double> ts, thetas, markers;  // for the regime at the end
   auto record = [&](bool snapshot) {
     const sim::Diagnostics d = run.diagnostics();
     ts.push_back(d.t_star);
     thetas.push_back(d.section.theta_deg);
     markers.push_back(d.marker_angle_deg);
-    results.append({d.t_star, d.section.D_xy, d.section.theta_deg, d.marker_angle_deg, d.volume_rel, d.area_rel});
+    io::Sample row{d.t_star, d.section.D_xy, d.section.theta_deg, d.marker_angle_deg, d.volume_rel, d.area_rel};
+    row.energy_elastic = d.energy.elastic;
+    row.energy_bending = d.energy.bending;
+    row.energy_area = d.energy.area;
+    row.energy_volume = d.energy.volume;
+    row.min_angle_deg = d.min_angle_deg;
+    row.lattice_mass = d.lattice_mass;
+    row.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    results.append(row);
     if (snapshot) {
       membrane::Points x = (run.positions().array() - centre) / sc.resolution;
       results.snapshot(d.t_star, x);
     }
   };
 
-  using clock = std::chrono::steady_clock;
-  const auto t0 = clock::now();
   record(sc.snapshot_every > 0);
   long next_output = 1, next_snapshot = 1;
   int last_decile = 0;

@@ -7,7 +7,10 @@
 namespace rbcx::io {
 
 namespace {
-const char* series_names[6] = {"t_star", "D_xy", "theta_deg", "marker_angle_deg", "volume_rel", "area_rel"};
+const char* series_names[sample_fields] = {"t_star",         "D_xy",           "theta_deg",     "marker_angle_deg",
+                                           "volume_rel",     "area_rel",       "energy_elastic", "energy_bending",
+                                           "energy_area",    "energy_volume",  "min_angle_deg",  "lattice_mass",
+                                           "wall_seconds"};
 
 void check(herr_t e, const char* what) {
   if (e < 0) throw std::runtime_error(std::string("HDF5: ") + what + " failed");
@@ -117,7 +120,7 @@ ResultsWriter::ResultsWriter(const std::string& path, const RunInfo& info, const
 
   hid_t ts = H5Gcreate2(file_, "timeseries", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   const hsize_t chunk1[1] = {256};
-  for (int k = 0; k < 6; ++k) series_[k] = extendible(ts, series_names[k], 1, chunk1, nullptr);
+  for (int k = 0; k < sample_fields; ++k) series_[k] = extendible(ts, series_names[k], 1, chunk1, nullptr);
   H5Gclose(ts);
   hid_t sn = H5Gcreate2(file_, "snapshots", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   snap_t_ = extendible(sn, "t_star", 1, chunk1, nullptr);
@@ -136,8 +139,11 @@ ResultsWriter::~ResultsWriter() {
 }
 
 void ResultsWriter::append(const Sample& s) {
-  const double v[6] = {s.t_star, s.D_xy, s.theta_deg, s.marker_angle_deg, s.volume_rel, s.area_rel};
-  for (int k = 0; k < 6; ++k) append_rows(series_[k], 1, n_samples_, nullptr, &v[k]);
+  const double v[sample_fields] = {s.t_star,         s.D_xy,           s.theta_deg,   s.marker_angle_deg,
+                                   s.volume_rel,     s.area_rel,       s.energy_elastic, s.energy_bending,
+                                   s.energy_area,    s.energy_volume,  s.min_angle_deg,  s.lattice_mass,
+                                   s.wall_seconds};
+  for (int k = 0; k < sample_fields; ++k) append_rows(series_[k], 1, n_samples_, nullptr, &v[k]);
   ++n_samples_;
   H5Fflush(file_, H5F_SCOPE_GLOBAL);
 }

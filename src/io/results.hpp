@@ -4,7 +4,9 @@
 //                    lattice_shape (nx, ny, nz), steps, wall_seconds, threads, scene_toml,
 //                    rbcx_version
 //   /timeseries/{t_star, D_xy, theta_deg, marker_angle_deg, volume_rel, area_rel}   (1-D, equal
-//                    length, appended and flushed at every output so a killed run keeps them)
+//                    length, appended and flushed at every output so a killed run keeps them),
+//                    and added beside them: energy_{elastic,bending,area,volume}, min_angle_deg,
+//                    lattice_mass, wall_seconds
 //   /mesh/triangles (Nt x 3, int), /mesh/reference (Nn x 3)
 //   /snapshots/t_star (Ns), /snapshots/positions (Ns x Nn x 3): positions in units of R
 //                    relative to the box centre, t* = gammadot t
@@ -28,9 +30,15 @@ struct RunInfo {
   std::string scene_toml, rbcx_version;
 };
 
+// One output row. The first six are the documented /timeseries; the rest are added series
+// (energy per membrane term in lattice units, smallest triangle angle, total lattice mass,
+// wall-clock seconds since the start of the run).
 struct Sample {
   double t_star, D_xy, theta_deg, marker_angle_deg, volume_rel, area_rel;
+  double energy_elastic = 0, energy_bending = 0, energy_area = 0, energy_volume = 0;
+  double min_angle_deg = 0, lattice_mass = 0, wall_seconds = 0;
 };
+inline constexpr int sample_fields = 13;
 
 class ResultsWriter {
  public:
@@ -56,7 +64,7 @@ class ResultsWriter {
  private:
   std::string path_, partial_;
   hid_t file_ = -1;
-  hid_t series_[6] = {-1, -1, -1, -1, -1, -1};
+  hid_t series_[sample_fields];
   hid_t snap_t_ = -1, snap_x_ = -1;
   long n_samples_ = 0, n_snapshots_ = 0;
   int nodes_ = 0;

@@ -83,6 +83,7 @@ Diagnostics Simulation::diagnostics() const {
   d.volume_rel = membrane::volume(X_, cell_.mesh.triangles) / V0_;
   d.area_rel = membrane::area(X_, cell_.mesh.triangles) / A0_;
   d.energy = membrane_.energy(X_);
+  d.min_angle_deg = membrane::quality(X_, cell_.mesh.triangles).min_angle_deg;
   d.lattice_mass = lat_.mass();
   return d;
 }

@@ -35,6 +35,7 @@ struct Diagnostics {
   double marker_angle_deg = 0;     // marker about the section centroid
   double volume_rel = 1, area_rel = 1;
   membrane::EnergyBudget energy;   // lattice units
+  double min_angle_deg = 0;        // smallest triangle angle of the deformed mesh
   double lattice_mass = 0;         // sum of rho over the box
 };
 

@@ -59,7 +59,9 @@ TEST(Results, WritesTheDocumentedLayout) {
   hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   ASSERT_GE(f, 0);
   for (const char* n : {"/timeseries/t_star", "/timeseries/D_xy", "/timeseries/theta_deg",
-                        "/timeseries/marker_angle_deg", "/timeseries/volume_rel", "/timeseries/area_rel"})
+                        "/timeseries/marker_angle_deg", "/timeseries/volume_rel", "/timeseries/area_rel",
+                        "/timeseries/energy_elastic", "/timeseries/energy_bending", "/timeseries/min_angle_deg",
+                        "/timeseries/lattice_mass", "/timeseries/wall_seconds"})
     EXPECT_EQ(length(f, n), 5) << n;
   EXPECT_EQ(length(f, "/snapshots/t_star"), 2);
   EXPECT_EQ(length(f, "/snapshots/positions"), 2);
