@@ -44,6 +44,15 @@ std::vector<int> int_list(const char* flag, const std::string& s, int lo, int hi
   return v;
 }
 
+// --seconds: the minimum measuring time per configuration.
+double seconds_arg(const std::string& v) {
+  char* end = nullptr;
+  const double s = std::strtod(v.c_str(), &end);
+  if (*end != '\0' || !(s > 0.0) || s > 600.0)
+    throw UsageError{"bench", "--seconds takes a number in (0, 600], got '" + v + "'"};
+  return s;
+}
+
 int bench_lattice_cmd(int argc, char** argv) {
   std::vector<int> sizes{64, 128}, threads{1, 2};
   std::vector<std::string> precisions{"double", "float"};
@@ -73,11 +82,7 @@ int bench_lattice_cmd(int argc, char** argv) {
           throw UsageError{"bench", "--precision takes double and/or float, got '" + p + "'"};
       if (precisions.empty()) throw UsageError{"bench", "--precision needs a value"};
     } else if (arg == "--seconds") {
-      const std::string v = value();
-      char* end = nullptr;
-      seconds = std::strtod(v.c_str(), &end);
-      if (*end != '\0' || !(seconds > 0.0) || seconds > 600.0)
-        throw UsageError{"bench", "--seconds takes a number in (0, 600], got '" + v + "'"};
+      seconds = seconds_arg(value());
     } else {
       throw UsageError{"bench", "unknown option '" + arg + "' for `bench lattice`"};
     }
@@ -149,11 +154,7 @@ int bench_step_cmd(int argc, char** argv) {
     } else if (arg == "--levels") {
       levels = int_list("--levels", value(), 2, 5);
     } else if (arg == "--seconds") {
-      const std::string v = value();
-      char* end = nullptr;
-      seconds = std::strtod(v.c_str(), &end);
-      if (*end != '\0' || !(seconds > 0.0) || seconds > 600.0)
-        throw UsageError{"bench", "--seconds takes a number in (0, 600], got '" + v + "'"};
+      seconds = seconds_arg(value());
     } else {
       throw UsageError{"bench", "unknown option '" + arg + "' for `bench step`"};
     }

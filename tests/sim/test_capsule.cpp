@@ -7,31 +7,16 @@
 
 #include <cmath>
 
-#include "sim/simulation.hpp"
+#include "capsule_setup.hpp"
 
 using namespace rbcx;
 
-namespace {
-sim::RunSetup capsule(double G) {
-  sim::RunSetup s;
-  s.flow.G = G;
-  s.flow.Re = 0.1;
-  s.flow.radius = 8.0;
-  s.flow.box = 10.0;
-  s.cell.shape = membrane::Shape::sphere;
-  s.cell.level = 3;
-  s.law = "skalak";
-  s.C = 1.0;
-  s.kernel = coupling::Kernel::four_point;
-  return s;
-}
-}  // namespace
 
 class SphericalCapsule : public ::testing::TestWithParam<double> {};
 
 TEST_P(SphericalCapsule, MatchesSmallDeformationTheory) {
   const double G = GetParam();
-  sim::Simulation run(capsule(G));
+  sim::Simulation run(validation::sphere_capsule(G, "skalak"));
   // Deformation along the extensional axis (45 deg), signed: the icosphere's own section is
   // 0.1% anisotropic along -45 deg at t = 0, which the signed measure subtracts cleanly.
   auto D45 = [&run] {

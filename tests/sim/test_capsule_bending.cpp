@@ -5,21 +5,12 @@
 // of the dihedral modulus, which this test exists to rule out).
 #include <gtest/gtest.h>
 
-#include "sim/simulation.hpp"
+#include "capsule_setup.hpp"
 
 using namespace rbcx;
 
 TEST(BendingCapsule, SteadyDeformationIsInThePublishedBand) {
-  sim::RunSetup s;
-  s.flow.G = 0.05;
-  s.flow.Re = 0.1;
-  s.flow.radius = 8.0;
-  s.flow.bending = 0.0375;
-  s.cell.shape = membrane::Shape::sphere;
-  s.cell.level = 3;
-  s.law = "neo-hookean";
-  s.kernel = coupling::Kernel::four_point;
-  sim::Simulation run(s);
+  sim::Simulation run(validation::sphere_capsule(0.05, "neo-hookean", 0.0375));
   run.run_to(2.0);  // steady by t* = 1 with bending (measured 0.1386, 0.1393, 0.1411 at 1, 2, 3)
   const sim::Diagnostics d = run.diagnostics();
   EXPECT_GE(d.section.D_xy, 0.1334);

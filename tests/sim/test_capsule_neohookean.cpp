@@ -5,20 +5,12 @@
 // kernel's effective radius puts D ~5% above the converged value at this resolution).
 #include <gtest/gtest.h>
 
-#include "sim/simulation.hpp"
+#include "capsule_setup.hpp"
 
 using namespace rbcx;
 
 TEST(NeoHookeanCapsule, SteadyDeformationAtCa005IsInThePublishedBand) {
-  sim::RunSetup s;
-  s.flow.G = 0.05;
-  s.flow.Re = 0.1;
-  s.flow.radius = 8.0;
-  s.cell.shape = membrane::Shape::sphere;
-  s.cell.level = 3;
-  s.law = "neo-hookean";
-  s.kernel = coupling::Kernel::four_point;
-  sim::Simulation run(s);
+  sim::Simulation run(validation::sphere_capsule(0.05, "neo-hookean"));
   run.run_to(3.0);  // steady within 1% by t* = 3 (measured: 0.2844 at 3, 0.2862 at 4)
   const sim::Diagnostics d = run.diagnostics();
   EXPECT_GE(d.section.D_xy, 0.261 * 0.95);
