@@ -30,7 +30,6 @@ Elasticity::Elasticity(const Mesh& ref, const ElasticLaw& law) : tri_(ref.triang
   contrib_.resize(3, static_cast<Eigen::Index>(corners.size()));
   energy_.resize(tri_.size());
   el_.reserve(tri_.size());
-  area0_.reserve(tri_.size());
   for (const Triangle& t : tri_) {
     const Eigen::Vector3d e1 = ref.nodes.col(t[1]) - ref.nodes.col(t[0]);
     const Eigen::Vector3d e2 = ref.nodes.col(t[2]) - ref.nodes.col(t[0]);
@@ -38,7 +37,6 @@ Elasticity::Elasticity(const Mesh& ref, const ElasticLaw& law) : tri_(ref.triang
     const double det = g11 * g22 - g12 * g12;
     if (!(det > 0.0)) throw std::invalid_argument("reference mesh has a degenerate triangle");
     el_.push_back({g22 / det, -g12 / det, g11 / det, 1.0 / det, 0.5 * std::sqrt(det)});
-    area0_.push_back(0.5 * std::sqrt(det));
   }
 }
 

@@ -64,8 +64,6 @@ class Elasticity {
   double energy(const Points& x) const;
   // Principal stretches (lambda1 >= lambda2) of every triangle, for tensions and diagnostics.
   std::vector<std::array<double, 2>> principal_stretches(const Points& x) const;
-  // Reference area of every triangle.
-  const std::vector<double>& reference_areas() const { return area0_; }
   const ElasticLaw& law() const { return law_; }
 
  private:
@@ -82,7 +80,6 @@ class Elasticity {
   mutable Points contrib_;               // 3 x (3 Nt) corner forces
   mutable std::vector<double> energy_;  // per triangle
   std::vector<Element> el_;
-  std::vector<double> area0_;
   ElasticLaw law_;
 };
 
