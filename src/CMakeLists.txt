@@ -49,6 +49,7 @@ add_library(rbcx_sim STATIC
   sim/units.cpp
   sim/diagnostics.cpp
   sim/regime.cpp
+  sim/slice.cpp
   sim/simulation.cpp)
 target_include_directories(rbcx_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rbcx_sim PUBLIC rbcx_coupling)
@@ -65,7 +66,8 @@ rbcx_target_defaults(rbcx_scene)
 # Results files: HDF5 (C API) and the XDMF index ParaView opens.
 find_package(HDF5 REQUIRED COMPONENTS C)
 add_library(rbcx_io STATIC
-  io/results.cpp)
+  io/results.cpp
+  io/results_reader.cpp)
 target_include_directories(rbcx_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(rbcx_io PUBLIC rbcx_membrane ${HDF5_C_LIBRARIES})
 target_compile_definitions(rbcx_io PUBLIC ${HDF5_C_DEFINITIONS})

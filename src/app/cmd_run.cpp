@@ -17,6 +17,7 @@
 #include "scene/scene.hpp"
 #include "sim/regime.hpp"
 #include "sim/simulation.hpp"
+#include "sim/slice.hpp"
 
 namespace rbcx::app {
 
@@ -85,6 +86,12 @@ int cmd_run(int argc, char** argv) {
   info.threads = omp_get_max_threads();
   info.scene_toml = scene::to_toml(sc);
   info.rbcx_version = RBCX_VERSION;
+  const bool slices = sim::has(sc.effects, sim::Effect::flow_field);
+  if (slices) {
+    info.slice_nx = info.slice_ny = u.n;
+    info.slice_x0_R = -0.5 * (u.n - 1) / sc.resolution;
+    info.slice_spacing_R = 1.0 / sc.resolution;
+  }
   membrane::Mesh ref_R = run.cell().mesh;
   ref_R.nodes /= sc.resolution;
   io::ResultsWriter results(h5, info, ref_R);
@@ -117,7 +124,14 @@ int cmd_run(int argc, char** argv) {
     results.append(row);
     if (snapshot) {
       membrane::Points x = (run.positions().array() - centre) / sc.resolution;
-      results.snapshot(d.t_star, x);
+      if (!slices) {
+        results.snapshot(d.t_star, x);
+      } else {
+        // Lattice velocities to units of gammadot R, the edge where units change.
+        sim::VelocitySlice v = sim::centre_slice(run.lattice());
+        for (double& c : v.u) c /= u.gammadot * sc.resolution;
+        results.snapshot(d.t_star, x, v.u.data());
+      }
     }
   };
 

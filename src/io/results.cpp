@@ -52,7 +52,7 @@ void attr_string(hid_t obj, const char* name, const std::string& v) {
 
 // An extendible dataset of `rank` dims whose first dimension grows.
 hid_t extendible(hid_t parent, const char* name, int rank, const hsize_t* chunk, const hsize_t* tail) {
-  hsize_t dims[3] = {0, 0, 0}, maxd[3] = {H5S_UNLIMITED, 0, 0};
+  hsize_t dims[4] = {0, 0, 0, 0}, maxd[4] = {H5S_UNLIMITED, 0, 0, 0};
   for (int r = 1; r < rank; ++r) dims[r] = maxd[r] = tail[r - 1];
   hid_t sp = H5Screate_simple(rank, dims, maxd);
   hid_t pl = H5Pcreate(H5P_DATASET_CREATE);
@@ -65,8 +65,8 @@ hid_t extendible(hid_t parent, const char* name, int rank, const hsize_t* chunk,
 
 // Appends `count` rows (each of `row` doubles) at row index `at`.
 void append_rows(hid_t d, int rank, long at, const hsize_t* tail, const double* data) {
-  hsize_t dims[3] = {static_cast<hsize_t>(at + 1), 0, 0}, start[3] = {static_cast<hsize_t>(at), 0, 0},
-          count[3] = {1, 0, 0};
+  hsize_t dims[4] = {static_cast<hsize_t>(at + 1), 0, 0, 0}, start[4] = {static_cast<hsize_t>(at), 0, 0, 0},
+          count[4] = {1, 0, 0, 0};
   for (int r = 1; r < rank; ++r) dims[r] = count[r] = tail[r - 1];
   check(H5Dset_extent(d, dims), "extend");
   hid_t fs = H5Dget_space(d);
@@ -127,6 +127,17 @@ ResultsWriter::ResultsWriter(const std::string& path, const RunInfo& info, const
   const hsize_t tail[2] = {static_cast<hsize_t>(nodes_), 3};
   const hsize_t chunk3[3] = {1, static_cast<hsize_t>(nodes_), 3};
   snap_x_ = extendible(sn, "positions", 3, chunk3, tail);
+  if (info.slice_nx > 0) {
+    slice_tail_[0] = static_cast<hsize_t>(info.slice_ny);
+    slice_tail_[1] = static_cast<hsize_t>(info.slice_nx);
+    slice_tail_[2] = 2;
+    const hsize_t chunk4[4] = {1, slice_tail_[0], slice_tail_[1], 2};
+    snap_u_ = extendible(sn, "velocity_slice", 4, chunk4, slice_tail_);
+    attr_string(snap_u_, "units", "gammadot R");
+    attr_string(snap_u_, "layout", "[snapshot][y][x][ux, uy] in the plane z = 0 through the box centre");
+    attr_double(snap_u_, "x0_R", info.slice_x0_R);
+    attr_double(snap_u_, "spacing_R", info.slice_spacing_R);
+  }
   H5Gclose(sn);
   H5Fflush(file_, H5F_SCOPE_GLOBAL);
 }
@@ -148,10 +159,13 @@ void ResultsWriter::append(const Sample& s) {
   H5Fflush(file_, H5F_SCOPE_GLOBAL);
 }
 
-void ResultsWriter::snapshot(double t, const membrane::Points& x) {
+void ResultsWriter::snapshot(double t, const membrane::Points& x, const double* slice) {
+  if ((snap_u_ >= 0) != (slice != nullptr))
+    throw std::logic_error("ResultsWriter::snapshot: a velocity slice must come with every snapshot or with none");
   append_rows(snap_t_, 1, n_snapshots_, nullptr, &t);
   const hsize_t tail[2] = {static_cast<hsize_t>(nodes_), 3};
   append_rows(snap_x_, 3, n_snapshots_, tail, x.data());
+  if (slice) append_rows(snap_u_, 4, n_snapshots_, slice_tail_, slice);
   ++n_snapshots_;
   H5Fflush(file_, H5F_SCOPE_GLOBAL);
 }
@@ -173,6 +187,7 @@ void ResultsWriter::finish() {
   for (hid_t d : series_) H5Dclose(d);
   H5Dclose(snap_t_);
   H5Dclose(snap_x_);
+  if (snap_u_ >= 0) H5Dclose(snap_u_);
   H5Fflush(file_, H5F_SCOPE_GLOBAL);
   H5Fclose(file_);
   file_ = -1;

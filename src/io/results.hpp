@@ -10,6 +10,10 @@
 //   /mesh/triangles (Nt x 3, int), /mesh/reference (Nn x 3)
 //   /snapshots/t_star (Ns), /snapshots/positions (Ns x Nn x 3): positions in units of R
 //                    relative to the box centre, t* = gammadot t
+//   /snapshots/velocity_slice (Ns x ny x nx x 2), when the effect "flow_field" is on: (ux, uy) in
+//                    units of gammadot R in the plane z = 0 through the box centre; attributes
+//                    x0_R (coordinate of cell 0, relative to the centre, in R; the same in y) and
+//                    spacing_R (one lattice spacing in R)
 // The file is written as PATH.partial and renamed to PATH when the run ends (also on Ctrl-C),
 // so an older complete file is never replaced by half a new one.
 #include <hdf5.h>
@@ -28,6 +32,9 @@ struct RunInfo {
   int lattice_shape[3] = {0, 0, 0};
   int threads = 1;
   std::string scene_toml, rbcx_version;
+  // Velocity slices stored with the snapshots: cells per row and column (0: none).
+  int slice_nx = 0, slice_ny = 0;
+  double slice_x0_R = 0, slice_spacing_R = 0;
 };
 
 // One output row. The first six are the documented /timeseries; the rest are added series
@@ -49,8 +56,9 @@ class ResultsWriter {
   ResultsWriter& operator=(const ResultsWriter&) = delete;
 
   void append(const Sample& s);
-  // positions_in_R: 3 x Nn, in units of R relative to the box centre.
-  void snapshot(double t_star, const membrane::Points& positions_in_R);
+  // positions_in_R: 3 x Nn, in units of R relative to the box centre; slice: ny x nx x 2 values
+  // in units of gammadot R, given exactly when RunInfo asked for slices.
+  void snapshot(double t_star, const membrane::Points& positions_in_R, const double* slice = nullptr);
   void progress(long steps, double wall_seconds);
   // Extra root attributes (additions to the documented set, e.g. the detected regime).
   void attribute(const std::string& name, double value);
@@ -65,7 +73,8 @@ class ResultsWriter {
   std::string path_, partial_;
   hid_t file_ = -1;
   hid_t series_[sample_fields];
-  hid_t snap_t_ = -1, snap_x_ = -1;
+  hid_t snap_t_ = -1, snap_x_ = -1, snap_u_ = -1;
+  hsize_t slice_tail_[3] = {0, 0, 0};
   long n_samples_ = 0, n_snapshots_ = 0;
   int nodes_ = 0;
   bool finished_ = false;

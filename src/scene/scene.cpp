@@ -207,6 +207,8 @@ Scene parse(const std::string& text, const std::string& source, const std::vecto
   sim::set(s.effects, Effect::elasticity);
   sim::set(s.effects, Effect::bending, s.bending > 0.0);
   sim::set(s.effects, Effect::marker);
+  // Slices go with snapshots: without snapshots there is nothing to store them in.
+  sim::set(s.effects, Effect::flow_field, s.snapshot_every > 0.0);
   for (const std::string& d : s.disable) {
     const Effect e = *sim::parse_effect(d);
     if (e == Effect::bending && s.bending > 0.0)

@@ -14,6 +14,7 @@ enum class Effect {
   elasticity,  // the membrane's in-plane elastic forces (Skalak / neo-Hookean)
   bending,     // dihedral bending forces (needs cell.bending > 0)
   marker,      // tracking of the marker node's angle
+  flow_field,  // shear-plane velocity slices stored with each snapshot (for streamlines)
   count
 };
 
@@ -28,6 +29,7 @@ inline constexpr EffectInfo effect_table[] = {
     {Effect::elasticity, "elasticity", "membrane elastic forces"},
     {Effect::bending, "bending", "membrane bending forces"},
     {Effect::marker, "marker", "marker point angle"},
+    {Effect::flow_field, "flow_field", "shear-plane velocity slices in the snapshots"},
 };
 static_assert(sizeof(effect_table) / sizeof(effect_table[0]) == static_cast<std::size_t>(Effect::count));
 

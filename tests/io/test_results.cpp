@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "io/results.hpp"
+#include "io/results_reader.hpp"
 #include "membrane/shapes.hpp"
 
 using namespace rbcx;
@@ -99,4 +100,70 @@ TEST(Results, ReadingAForeignFileIsAClearError) {
     EXPECT_NE(std::string(e.what()).find("not an HDF5 file"), std::string::npos);
   }
   fs::remove(p);
+}
+
+// The reader gives back what the writer stored: mesh, snapshots and velocity slices.
+TEST(ResultsReader, RoundTripsSnapshotsAndSlices) {
+  const fs::path dir = fs::temp_directory_path() / "rbcx_reader_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string path = (dir / "results.h5").string();
+  membrane::CellSpec s;
+  s.level = 1;
+  const membrane::Cell c = membrane::make_cell(s);
+  const int nx = 5, ny = 4;
+  std::vector<double> slice(2 * nx * ny);
+  for (std::size_t i = 0; i < slice.size(); ++i) slice[i] = 0.5 * static_cast<double>(i);
+  {
+    io::RunInfo info;
+    info.G = 0.05;
+    info.rbcx_version = "test";
+    info.slice_nx = nx;
+    info.slice_ny = ny;
+    info.slice_x0_R = -2.0;
+    info.slice_spacing_R = 0.25;
+    io::ResultsWriter w(path, info, c.mesh);
+    w.append({0.0, 0.0, 45.0, 0.0, 1.0, 1.0});
+    w.snapshot(0.0, c.mesh.nodes, slice.data());
+    w.snapshot(0.5, c.mesh.nodes * 2.0, slice.data());
+    EXPECT_THROW(w.snapshot(1.0, c.mesh.nodes), std::logic_error);  // a slice is due with every snapshot
+    w.finish();
+  }
+  const io::ResultsReader r(path);
+  EXPECT_DOUBLE_EQ(r.attribute("G"), 0.05);
+  EXPECT_EQ(r.nodes(), 42);
+  EXPECT_EQ(r.triangles().size(), 80u);
+  EXPECT_EQ(r.snapshot_times(), (std::vector<double>{0.0, 0.5}));
+  const std::vector<double> x = r.positions(1);
+  EXPECT_DOUBLE_EQ(x[3 * 7 + 2], 2.0 * c.mesh.nodes(2, 7));
+  ASSERT_TRUE(r.has_slices());
+  EXPECT_EQ(r.slice_nx(), nx);
+  EXPECT_EQ(r.slice_ny(), ny);
+  EXPECT_DOUBLE_EQ(r.slice_x0(), -2.0);
+  EXPECT_DOUBLE_EQ(r.slice_spacing(), 0.25);
+  EXPECT_EQ(r.slice(1), slice);
+  EXPECT_EQ(r.series("theta_deg"), std::vector<double>{45.0});
+  EXPECT_EQ(r.snapshot_at(0.3), 1u);
+  EXPECT_THROW(r.snapshot_at(2.0), std::runtime_error);  // outside the run
+  EXPECT_THROW(r.series("no_such_series"), std::runtime_error);
+  EXPECT_THROW(r.positions(2), std::runtime_error);
+  fs::remove_all(dir);
+}
+
+TEST(ResultsReader, RejectsFilesThatAreNotRbcxResults) {
+  const fs::path dir = fs::temp_directory_path() / "rbcx_reader_foreign";
+  fs::create_directories(dir);
+  const std::string text = (dir / "text.h5").string(), empty = (dir / "empty.h5").string();
+  std::ofstream(text) << "not hdf5";
+  hid_t f = H5Fcreate(empty.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  H5Fclose(f);
+  for (const std::string& p : {text, empty, (dir / "missing.h5").string()}) {
+    try {
+      io::ResultsReader r(p);
+      ADD_FAILURE() << p;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
+    }
+  }
+  fs::remove_all(dir);
 }

@@ -6,6 +6,7 @@
 
 #include "membrane/shapes.hpp"
 #include "sim/diagnostics.hpp"
+#include "sim/slice.hpp"
 #include "sim/units.hpp"
 
 using namespace rbcx;
@@ -82,5 +83,26 @@ TEST(Diagnostics, RestingCellsAtTheSeedsInitialAngles) {
     EXPECT_GT(sec.D_xy, 0.4);  // a flat disc seen edge-on
     const double m = sim::angle_deg(c.mesh.nodes(0, c.marker), c.mesh.nodes(1, c.marker), sec.cx, sec.cy);
     EXPECT_NEAR(m, th0, 1e-9);
+  }
+}
+
+// The centre slice of a sheared box at rest is the imposed shear itself, for odd and even boxes
+// (even: the mean of the two planes either side of the centre).
+TEST(Slice, CentreSliceOfSteadyShearIsTheImposedProfile) {
+  for (int n : {9, 10}) {
+    lattice::Params p;
+    p.nx = p.ny = p.nz = n;
+    p.wall_speed = 0.02;
+    lattice::Lattice<double> lat(p);
+    lat.init_shear();
+    const sim::VelocitySlice s = sim::centre_slice(lat);
+    ASSERT_EQ(s.nx, n);
+    ASSERT_EQ(s.ny, n);
+    const double gammadot = 2.0 * p.wall_speed / n;
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        EXPECT_NEAR(s.ux(x, y), gammadot * (y - 0.5 * (n - 1)), 1e-12);
+        EXPECT_NEAR(s.uy(x, y), 0.0, 1e-12);
+      }
   }
 }
