@@ -21,6 +21,7 @@ option(RBCX_BUILD_BENCH "Build the Google Benchmark targets" ON)
 # floating-point results on all of them; "native" may be faster but ties results to one CPU.
 set(RBCX_ARCH "x86-64-v3" CACHE STRING "Value for -march (empty: compiler default)")
 
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(cmake/RbcxWarnings.cmake)
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)

@@ -73,6 +73,37 @@ target_link_libraries(rbcx_io PUBLIC rbcx_membrane ${HDF5_C_LIBRARIES})
 target_compile_definitions(rbcx_io PUBLIC ${HDF5_C_DEFINITIONS})
 rbcx_target_defaults(rbcx_io)
 
+# The view layer: snapshots to draw lists (frames), no GL. Eigen only.
+add_library(rbcx_view STATIC
+  view/camera.cpp
+  view/colour.cpp
+  view/section.cpp
+  view/streamlines.cpp
+  view/views.cpp)
+target_include_directories(rbcx_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rbcx_view PUBLIC Eigen3::Eigen)
+rbcx_target_defaults(rbcx_view)
+
+# The GL layer: OSMesa context, embedded shaders, ImGui draw lists, PNG and movie output.
+include(EmbedShaders)
+rbcx_embed_shaders(${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(Threads REQUIRED)
+find_library(IMGUI_LIBRARY imgui REQUIRED)
+find_library(STB_LIBRARY stb REQUIRED)
+find_path(IMGUI_INCLUDE_DIR imgui.h PATH_SUFFIXES imgui REQUIRED)
+add_library(rbcx_render STATIC
+  render/context_osmesa.cpp
+  render/gl_program.cpp
+  render/renderer.cpp
+  render/png.cpp
+  render/movie.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp)
+target_include_directories(rbcx_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${IMGUI_INCLUDE_DIR})
+target_link_libraries(rbcx_render PUBLIC rbcx_view PkgConfig::OSMESA ${IMGUI_LIBRARY} ${STB_LIBRARY} Threads::Threads)
+rbcx_target_defaults(rbcx_render)
+
 # Measurements shared by `rbcx bench` and the Google Benchmark targets.
 add_library(rbcx_perf STATIC
   bench/stream.cpp
@@ -86,7 +117,9 @@ add_executable(rbcx
   app/main.cpp
   app/cmd_bench.cpp
   app/cmd_check.cpp
-  app/cmd_run.cpp)
+  app/cmd_run.cpp
+  app/cmd_render.cpp
+  app/results_view.cpp)
 target_compile_definitions(rbcx PRIVATE RBCX_VERSION="${PROJECT_VERSION}")
-target_link_libraries(rbcx PRIVATE rbcx_perf rbcx_scene rbcx_io)
+target_link_libraries(rbcx PRIVATE rbcx_perf rbcx_scene rbcx_io rbcx_render)
 rbcx_target_defaults(rbcx)

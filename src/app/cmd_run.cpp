@@ -84,6 +84,7 @@ int cmd_run(int argc, char** argv) {
   info.tau = u.tau;
   info.lattice_shape[0] = info.lattice_shape[1] = info.lattice_shape[2] = u.n;
   info.threads = omp_get_max_threads();
+  info.marker_node = sim::has(sc.effects, sim::Effect::marker) ? run.cell().marker : -1;
   info.scene_toml = scene::to_toml(sc);
   info.rbcx_version = RBCX_VERSION;
   const bool slices = sim::has(sc.effects, sim::Effect::flow_field);

@@ -8,6 +8,7 @@ namespace rbcx::app {
 int cmd_bench(int argc, char** argv);
 int cmd_check(int argc, char** argv);
 int cmd_run(int argc, char** argv);
+int cmd_render(int argc, char** argv);
 
 // Thrown for bad command-line input; main() prints it with the usage hint and exits 2.
 struct UsageError {

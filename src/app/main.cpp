@@ -20,6 +20,8 @@ constexpr Command commands[] = {
      rbcx::app::cmd_run},
     {"check", "what a scene becomes in lattice units, its validity and cost, without running",
      rbcx::app::cmd_check},
+    {"render", "figures, frames and movies from results: `rbcx render DIR/results.h5 --view 3d|profile|montage|plot`",
+     rbcx::app::cmd_render},
     {"bench", "measure speed: `rbcx bench lattice` (MLUPS and memory roofline)", rbcx::app::cmd_bench},
 };
 

@@ -95,6 +95,7 @@ ResultsWriter::ResultsWriter(const std::string& path, const RunInfo& info, const
   attr_long(file_, "steps", 0);
   attr_double(file_, "wall_seconds", 0.0);
   attr_long(file_, "threads", info.threads);
+  attr_long(file_, "marker_node", info.marker_node);
   attr_string(file_, "scene_toml", info.scene_toml);
   attr_string(file_, "rbcx_version", info.rbcx_version);
 

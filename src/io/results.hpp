@@ -2,7 +2,7 @@
 // The results file of a run (HDF5). Names are an interface, documented in the README:
 //   root attributes  G, Re, C, theta0_deg, mesh_level, mesh_nodes, R_lattice, tau,
 //                    lattice_shape (nx, ny, nz), steps, wall_seconds, threads, scene_toml,
-//                    rbcx_version
+//                    rbcx_version; added: marker_node, regime, regime_period, regime_amplitude_deg
 //   /timeseries/{t_star, D_xy, theta_deg, marker_angle_deg, volume_rel, area_rel}   (1-D, equal
 //                    length, appended and flushed at every output so a killed run keeps them),
 //                    and added beside them: energy_{elastic,bending,area,volume}, min_angle_deg,
@@ -31,6 +31,7 @@ struct RunInfo {
   double R_lattice = 0, tau = 0;
   int lattice_shape[3] = {0, 0, 0};
   int threads = 1;
+  int marker_node = -1;  // added attribute: the marker's node index (renderers show it)
   std::string scene_toml, rbcx_version;
   // Velocity slices stored with the snapshots: cells per row and column (0: none).
   int slice_nx = 0, slice_ny = 0;

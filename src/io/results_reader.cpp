@@ -101,6 +101,27 @@ std::string ResultsReader::text_attribute(const std::string& name) const {
   return s;
 }
 
+bool ResultsReader::has_attribute(const std::string& name) const { return H5Aexists(file_, name.c_str()) > 0; }
+
+int ResultsReader::lattice_edge() const {
+  if (!has_attribute("lattice_shape")) fail("no root attribute 'lattice_shape'");
+  int shape[3] = {0, 0, 0};
+  hid_t a = H5Aopen(file_, "lattice_shape", H5P_DEFAULT);
+  const herr_t e = H5Aread(a, H5T_NATIVE_INT, shape);
+  H5Aclose(a);
+  if (e < 0) fail("root attribute 'lattice_shape' is not three integers");
+  return shape[0];
+}
+
+std::vector<double> ResultsReader::reference() const {
+  std::vector<double> v(3 * static_cast<std::size_t>(nodes_));
+  hid_t d = H5Dopen2(file_, "/mesh/reference", H5P_DEFAULT);
+  const herr_t e = H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  H5Dclose(d);
+  if (e < 0) fail("cannot read /mesh/reference");
+  return v;
+}
+
 bool ResultsReader::has(const std::string& dataset) const { return !dims_of(file_, dataset.c_str()).empty(); }
 
 std::vector<double> ResultsReader::series(const std::string& name) const {

@@ -20,12 +20,15 @@ class ResultsReader {
   const std::string& path() const { return path_; }
   double attribute(const std::string& name) const;         // a numeric root attribute
   std::string text_attribute(const std::string& name) const;  // "" if absent
+  bool has_attribute(const std::string& name) const;
+  int lattice_edge() const;  // cells per box edge (lattice_shape[0])
   bool has(const std::string& dataset) const;
 
   // /timeseries/NAME, e.g. "t_star", "D_xy", "theta_deg".
   std::vector<double> series(const std::string& name) const;
   const std::vector<std::array<int, 3>>& triangles() const { return triangles_; }
   int nodes() const { return nodes_; }
+  std::vector<double> reference() const;  // /mesh/reference, Nn x 3
 
   // Snapshots: times, then positions (Nn x 3, in R about the box centre) of snapshot k.
   const std::vector<double>& snapshot_times() const { return times_; }

@@ -1,0 +1,102 @@
+#include "app/results_view.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace rbcx::app {
+
+view::Snapshot load_snapshot(const io::ResultsReader& r, std::size_t k) {
+  view::Snapshot s;
+  s.t_star = r.snapshot_times().at(k);
+  s.G = r.attribute("G");
+  s.C = r.attribute("C");
+  const int n = r.nodes();
+  const std::vector<double> x = r.positions(k);
+  s.positions = Eigen::Map<const Eigen::Matrix3Xd>(x.data(), 3, n);
+  s.reference.resize(3, n);
+  {
+    // The reference mesh is stored once; read it through a one-off snapshot-shaped view.
+    const std::vector<double> ref = r.reference();
+    s.reference = Eigen::Map<const Eigen::Matrix3Xd>(ref.data(), 3, n);
+  }
+  s.triangles = r.triangles();
+  const double marker = r.has_attribute("marker_node") ? r.attribute("marker_node") : -1.0;
+  s.marker = marker >= 0 && marker < n ? static_cast<int>(marker) : -1;
+  const double R = r.attribute("R_lattice");
+  s.box = R > 0 ? r.lattice_edge() / R : 10.0;
+  // Diagnostics at the snapshot's time: the series row with the nearest t*.
+  const std::vector<double> t = r.series("t_star"), d = r.series("D_xy"), th = r.series("theta_deg");
+  std::size_t best = 0;
+  for (std::size_t i = 0; i < t.size() && i < d.size() && i < th.size(); ++i)
+    if (std::abs(t[i] - s.t_star) < std::abs(t[best] - s.t_star)) best = i;
+  if (best < d.size() && best < th.size()) {
+    s.D_xy = d[best];
+    s.theta_deg = th[best];
+  }
+  if (r.has_slices()) {
+    s.flow.nx = r.slice_nx();
+    s.flow.ny = r.slice_ny();
+    s.flow.x0 = s.flow.y0 = r.slice_x0();
+    s.flow.h = r.slice_spacing();
+    s.flow.u = r.slice(k);
+  }
+  return s;
+}
+
+void load_series(const io::ResultsReader& r, const std::string& label, view::Rgba colour, std::vector<view::Series>& d_xy,
+                 std::vector<view::Series>& theta) {
+  const std::vector<double> t = r.series("t_star");
+  d_xy.push_back({label, t, r.series("D_xy"), colour, false});
+  theta.push_back({label, t, r.series("theta_deg"), colour, false});
+}
+
+void load_reference_csv(const std::string& path, std::vector<view::Series>& d_xy, std::vector<view::Series>& theta) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot read the reference CSV");
+  auto split = [](const std::string& line) {
+    std::vector<std::string> cols;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) {
+      const auto a = c.find_first_not_of(" \t\r"), b = c.find_last_not_of(" \t\r");
+      cols.push_back(a == std::string::npos ? "" : c.substr(a, b - a + 1));
+    }
+    return cols;
+  };
+  std::string line;
+  if (!std::getline(in, line)) throw std::runtime_error(path + ": empty; expected a header 't_star,D_xy' or 't_star,theta_deg'");
+  const std::vector<std::string> head = split(line);
+  if (head.size() < 2 || head[0] != "t_star")
+    throw std::runtime_error(path + ":1: the header must be t_star followed by D_xy and/or theta_deg");
+  if (head.size() > 16) throw std::runtime_error(path + ":1: at most 15 value columns");
+  // One reference series per value column, named after the file.
+  const std::string name = std::filesystem::path(path).stem().string();
+  std::vector<view::Series> cols;
+  for (std::size_t c = 1; c < head.size(); ++c) {
+    if (head[c] != "D_xy" && head[c] != "theta_deg")
+      throw std::runtime_error(path + ":1: unknown column '" + head[c] + "': allowed are D_xy, theta_deg");
+    cols.push_back({name, {}, {}, view::Rgba{0.15f, 0.15f, 0.15f, 1}, true});
+  }
+  for (int n = 2; std::getline(in, line); ++n) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
+    const std::vector<std::string> v = split(line);
+    if (v.size() != head.size())
+      throw std::runtime_error(path + ":" + std::to_string(n) + ": expected " + std::to_string(head.size()) + " values");
+    double num[16];
+    for (std::size_t c = 0; c < v.size() && c < 16; ++c) {
+      char* end = nullptr;
+      num[c] = std::strtod(v[c].c_str(), &end);
+      if (v[c].empty() || *end) throw std::runtime_error(path + ":" + std::to_string(n) + ": '" + v[c] + "' is not a number");
+    }
+    for (std::size_t c = 1; c < v.size(); ++c) {
+      cols[c - 1].x.push_back(num[0]);
+      cols[c - 1].y.push_back(num[c]);
+    }
+  }
+  for (std::size_t c = 1; c < head.size(); ++c) (head[c] == "D_xy" ? d_xy : theta).push_back(cols[c - 1]);
+}
+
+}  // namespace rbcx::app

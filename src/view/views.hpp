@@ -1,0 +1,64 @@
+#pragma once
+// The views: a snapshot (or several, or time series) in, a Frame of draw lists out. No GL.
+//   3d       the shaded membrane with marker, shear-plane streamlines, box and shear arrows
+//   profile  the cross-section with z = 0 as a curve, with the marker (seed Figs. 11 and 14)
+//   montage  profiles or 3-D views at several t* side by side (seed Figs. 12 and 16)
+//   plot     D_xy(t*) and theta(t*), several runs and reference curves overlaid (Figs. 6-15)
+#include <string>
+#include <vector>
+
+#include "view/camera.hpp"
+#include "view/colour.hpp"
+#include "view/frame.hpp"
+#include "view/snapshot.hpp"
+
+namespace rbcx::view {
+
+enum class Flow { off, lab, disturbance };
+Flow parse_flow(const std::string& name);  // "off" | "lab" | "disturbance"
+
+struct ViewOptions {
+  int width = 1280, height = 720;
+  Orbit orbit;
+  NodeScalar colour = NodeScalar::none;
+  bool wireframe = false;
+  Flow flow = Flow::lab;
+  double streamline_separation = 0.25;  // in R
+  bool caption = true;
+  double half_window = 2.2;             // profile view: shows [-w, w] in x/R (y follows the aspect)
+};
+
+Frame view_3d(const Snapshot& s, const ViewOptions& o);
+Frame view_profile(const Snapshot& s, const ViewOptions& o);
+// Panels side by side (up to four per row), each a profile or 3-D view.
+Frame view_montage(const std::vector<Snapshot>& s, const ViewOptions& o, bool three_d);
+
+struct Series {
+  std::string label;
+  std::vector<double> x, y;
+  Rgba colour;
+  bool reference = false;  // drawn dashed, as published data
+};
+struct PlotOptions {
+  int width = 1280, height = 720;
+  std::string title;
+  // Axis ranges; NaN means "fit the data".
+  double x_min = NAN, x_max = NAN, y_min[2] = {NAN, NAN}, y_max[2] = {NAN, NAN};
+};
+// Where a plot put its axes: the inner rectangle (pixels) and the data range it spans.
+struct Axes {
+  Eigen::Vector2f min, max;
+  double x0, x1, y0, y1;
+  Eigen::Vector2f to_pixel(double x, double y) const;
+};
+// Two stacked panels: D_xy (top) and theta in degrees (bottom), against t*. `axes` (if given)
+// receives the two panels' axes.
+Frame view_plot(const std::vector<Series>& d_xy, const std::vector<Series>& theta, const PlotOptions& o,
+                std::vector<Axes>* axes = nullptr);
+
+// Tick positions for [a, b]: 1, 2 or 5 times a power of ten, about `target` of them.
+std::vector<double> nice_ticks(double a, double b, int target);
+// The colour of run k in overlays (a qualitative palette).
+Rgba series_colour(int k);
+
+}  // namespace rbcx::view
