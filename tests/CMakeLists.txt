@@ -50,6 +50,15 @@ set(RBCX_TEST_LIBS rbcx_io)
 rbcx_test(test_io_fast fast
   io/test_results.cpp)
 
+set(RBCX_TEST_LIBS rbcx_view rbcx_membrane)
+rbcx_test(test_view_fast fast
+  view/test_streamlines.cpp
+  view/test_views.cpp)
+
+set(RBCX_TEST_LIBS rbcx_render rbcx_membrane)
+rbcx_test(test_render_fast fast
+  render/test_render.cpp)
+
 set(RBCX_TEST_LIBS "")
 rbcx_test(test_cli_fast fast
   app/test_cli.cpp)

@@ -19,6 +19,8 @@ Flow parse_flow(const std::string& n) {
   throw std::invalid_argument("unknown streamline mode '" + n + "': allowed are off, lab, disturbance");
 }
 
+Axes profile_axes(const ViewOptions& o, Eigen::Vector2f min, Eigen::Vector2f max, float size);
+
 namespace {
 
 const Rgba ink{0.1f, 0.1f, 0.12f, 1}, grey{0.55f, 0.55f, 0.6f, 1}, membrane_red{0.82f, 0.25f, 0.22f, 1};
@@ -258,20 +260,21 @@ Panel panel_profile(const Snapshot& s, const ViewOptions& o, Eigen::Vector2f min
   Panel p;
   p.min = min;
   p.max = max;
-  // Equal scales in x and y (a circle stays a circle): y spans [-w, w], x as much as the panel's
-  // shape allows, with room for the axes.
-  const float margin = 3.2f * size;
-  const float avail_w = max.x() - min.x() - 2 * margin, avail_h = max.y() - min.y() - 2 * margin - size;
-  const float side_y = std::min(avail_h, avail_w);
-  const float side_x = std::min(avail_w, 1.6f * side_y);  // no wider than 1.6:1, so the cell stays large
-  const double half_x = o.half_window * side_x / side_y;
-  const Eigen::Vector2f c = 0.5f * (min + max) + Eigen::Vector2f(0.3f * size, 0.5f * size);
-  Axes a{c - Eigen::Vector2f(0.5f * side_x, 0.5f * side_y), c + Eigen::Vector2f(0.5f * side_x, 0.5f * side_y),
-         -half_x, half_x, -o.half_window, o.half_window};
+  const Axes a = profile_axes(o, min, max, size);
+  const double half_x = 0.5 * (a.x1 - a.x0);
+  // Streamlines, cut where they leave the axes.
   for (const Streamline& l : flow_lines(s, o, half_x, o.half_window)) {
-    Polyline2 pl{{}, flow_blue, 1.2f, l.closed};
-    for (const Eigen::Vector2d& q : l.point) pl.point.push_back(a.to_pixel(q.x(), q.y()));
-    p.overlay.lines.push_back(std::move(pl));
+    Polyline2 pl{{}, flow_blue, 1.2f, false};
+    for (const Eigen::Vector2d& q : l.point) {
+      if (std::abs(q.x()) <= half_x && std::abs(q.y()) <= o.half_window) {
+        pl.point.push_back(a.to_pixel(q.x(), q.y()));
+        continue;
+      }
+      if (pl.point.size() >= 2) p.overlay.lines.push_back(pl);
+      pl.point.clear();
+    }
+    pl.closed = l.closed && pl.point.size() == l.point.size();
+    if (pl.point.size() >= 2) p.overlay.lines.push_back(std::move(pl));
   }
   const double zc = s.positions.row(2).mean();
   for (const auto& line : chain(section(s.positions, s.triangles, zc))) {
@@ -291,6 +294,23 @@ Panel panel_profile(const Snapshot& s, const ViewOptions& o, Eigen::Vector2f min
 }
 
 }  // namespace
+
+// Equal scales in x and y (a circle stays a circle): y spans [-w, w], x as much as the panel's
+// shape allows (up to 1.6 times as wide), with room for the axes.
+Axes profile_axes(const ViewOptions& o, Eigen::Vector2f min, Eigen::Vector2f max, float size) {
+  const float margin = 3.2f * size;
+  const float avail_w = max.x() - min.x() - 2 * margin, avail_h = max.y() - min.y() - 2 * margin - size;
+  const float side_y = std::min(avail_h, avail_w);
+  const float side_x = std::min(avail_w, 1.6f * side_y);
+  const double half_x = o.half_window * side_x / side_y;
+  const Eigen::Vector2f c = 0.5f * (min + max) + Eigen::Vector2f(0.3f * size, 0.5f * size);
+  return {c - Eigen::Vector2f(0.5f * side_x, 0.5f * side_y), c + Eigen::Vector2f(0.5f * side_x, 0.5f * side_y),
+          -half_x, half_x, -o.half_window, o.half_window};
+}
+
+Axes profile_axes(const ViewOptions& o) {
+  return profile_axes(o, {0, 0}, Eigen::Vector2f(float(o.width), float(o.height)), text_size(o.height));
+}
 
 Eigen::Vector2f Axes::to_pixel(double x, double y) const {
   return {static_cast<float>(min.x() + (x - x0) / (x1 - x0) * (max.x() - min.x())),

@@ -51,6 +51,9 @@ struct Axes {
   double x0, x1, y0, y1;
   Eigen::Vector2f to_pixel(double x, double y) const;
 };
+// The axes of the single-panel profile view (for tests and for tools that mark points on it).
+Axes profile_axes(const ViewOptions& o);
+
 // Two stacked panels: D_xy (top) and theta in degrees (bottom), against t*. `axes` (if given)
 // receives the two panels' axes.
 Frame view_plot(const std::vector<Series>& d_xy, const std::vector<Series>& theta, const PlotOptions& o,

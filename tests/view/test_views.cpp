@@ -1,0 +1,89 @@
+// The view layer without GL: sections, colour fields, ticks, plot layout.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "membrane/shapes.hpp"
+#include "view/colour.hpp"
+#include "view/section.hpp"
+#include "view/views.hpp"
+
+using namespace rbcx;
+using namespace rbcx::view;
+
+namespace {
+Snapshot sphere_snapshot(int level) {
+  membrane::CellSpec c;
+  c.shape = membrane::Shape::sphere;
+  c.level = level;
+  c.radius = 1.0;
+  const membrane::Cell cell = membrane::make_cell(c);
+  Snapshot s;
+  s.positions = cell.mesh.nodes;
+  s.reference = cell.mesh.nodes;
+  s.triangles = cell.mesh.triangles;
+  s.marker = cell.marker;
+  return s;
+}
+}  // namespace
+
+// The section of a sphere through its centre lies on the unit circle and goes all the way round.
+TEST(Section, OfASphereIsItsGreatCircle) {
+  const Snapshot s = sphere_snapshot(3);
+  const std::vector<Segment> seg = section(s.positions, s.triangles, 0.013);
+  ASSERT_GT(seg.size(), 20u);
+  double length = 0;
+  for (const Segment& g : seg) {
+    EXPECT_NEAR(g.a.norm(), std::sqrt(1 - 0.013 * 0.013), 0.01);
+    length += (g.b - g.a).norm();
+  }
+  EXPECT_NEAR(length, 2 * M_PI, 0.05);
+}
+
+// Strain fields: zero on the reference, and the right numbers for a uniform stretch.
+TEST(NodeScalar, AreaStrainAndTensionOfAUniformStretch) {
+  Snapshot s = sphere_snapshot(2);
+  s.C = 10;
+  // An isotropic state is a double root of the stretch equation: rounding splits it by
+  // sqrt(machine epsilon), hence 1e-7 for the tension.
+  for (double v : node_scalar(s, NodeScalar::area)) EXPECT_NEAR(v, 0.0, 1e-12);
+  for (double v : node_scalar(s, NodeScalar::tension)) EXPECT_NEAR(v, 0.0, 1e-7);
+  // Isotropic stretch by l: A/A0 = l^2; Skalak T1 = 1/3 (l^2 - 1 + C (l^4 - 1) l^2) in units of Es.
+  const double l = 1.05;
+  s.positions *= l;
+  for (double v : node_scalar(s, NodeScalar::area)) EXPECT_NEAR(v, l * l - 1, 1e-9);
+  const double T = (l * l - 1 + s.C * (std::pow(l, 4) - 1) * l * l) / 3;
+  for (double v : node_scalar(s, NodeScalar::tension)) EXPECT_NEAR(v, T, 1e-7);
+  EXPECT_THROW(parse_node_scalar("pressure"), std::invalid_argument);
+}
+
+TEST(Plot, NiceTicksAreRoundAndCoverTheRange) {
+  EXPECT_EQ(nice_ticks(0, 10, 5), (std::vector<double>{0, 2, 4, 6, 8, 10}));
+  const std::vector<double> t = nice_ticks(0.013, 0.087, 4);
+  ASSERT_FALSE(t.empty());
+  EXPECT_NEAR(t.front(), 0.02, 1e-12);
+  EXPECT_NEAR(t[1] - t[0], 0.02, 1e-12);
+  EXPECT_TRUE(nice_ticks(1, 1, 5).empty());
+}
+
+// Every vertex of a known series is drawn where the axes say it is.
+TEST(Plot, SeriesPointsMapThroughTheAxes) {
+  Series s{"run", {0, 1, 2, 3}, {0.1, 0.2, 0.3, 0.4}, series_colour(0), false};
+  PlotOptions o;
+  o.x_min = 0;
+  o.x_max = 3;
+  o.y_min[0] = 0;
+  o.y_max[0] = 0.5;
+  std::vector<Axes> axes;
+  const Frame f = view_plot({s}, {}, o, &axes);
+  ASSERT_EQ(axes.size(), 2u);
+  const Polyline2* curve = nullptr;
+  for (const Polyline2& l : f.panels[0].overlay.lines)
+    if (l.point.size() == 4) curve = &l;
+  ASSERT_NE(curve, nullptr);
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::Vector2f expect(axes[0].min.x() + (axes[0].max.x() - axes[0].min.x()) * k / 3.0f,
+                                 axes[0].max.y() - (axes[0].max.y() - axes[0].min.y()) * (0.1f * (k + 1)) / 0.5f);
+    EXPECT_LT((curve->point[static_cast<std::size_t>(k)] - expect).norm(), 1e-3);
+  }
+}
