@@ -61,6 +61,7 @@ rbcx_test(test_render_fast fast
 
 set(RBCX_TEST_LIBS "")
 rbcx_test(test_cli_fast fast
-  app/test_cli.cpp)
+  app/test_cli.cpp
+  app/test_cli_render.cpp)
 target_compile_definitions(test_cli_fast PRIVATE RBCX_BINARY="$<TARGET_FILE:rbcx>" RBCX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli_fast rbcx)

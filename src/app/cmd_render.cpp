@@ -66,14 +66,17 @@ constexpr double max_pixels = 64e6;
 
 void parse_size(const std::string& v, int& w, int& h) {
   const auto x = v.find('x');
-  char* e1 = nullptr;
-  char* e2 = nullptr;
-  if (x != std::string::npos) {
-    w = static_cast<int>(std::strtol(v.substr(0, x).c_str(), &e1, 10));
-    h = static_cast<int>(std::strtol(v.substr(x + 1).c_str(), &e2, 10));
+  bool ok = x != std::string::npos;
+  if (ok) {
+    const std::string a = v.substr(0, x), b = v.substr(x + 1);  // alive while strtol's end pointers are
+    char* e1 = nullptr;
+    char* e2 = nullptr;
+    const long lw = std::strtol(a.c_str(), &e1, 10), lh = std::strtol(b.c_str(), &e2, 10);
+    ok = !a.empty() && !b.empty() && !*e1 && !*e2 && lw >= 16 && lh >= 16 && lw <= 1000000 && lh <= 1000000;
+    w = static_cast<int>(lw);
+    h = static_cast<int>(lh);
   }
-  if (x == std::string::npos || *e1 || *e2 || w < 16 || h < 16)
-    throw UsageError{"render", "--size takes WIDTHxHEIGHT, each at least 16, e.g. 1280x720; got '" + v + "'"};
+  if (!ok) throw UsageError{"render", "--size takes WIDTHxHEIGHT, each at least 16, e.g. 1280x720; got '" + v + "'"};
   if (w > max_edge || h > max_edge || static_cast<double>(w) * h > max_pixels)
     throw UsageError{"render", "--size " + v + " is too large: at most " + std::to_string(max_edge) +
                                    " pixels per edge and 64 million pixels in all"};
