@@ -108,9 +108,10 @@ rbcx_target_defaults(rbcx_render)
 add_library(rbcx_perf STATIC
   bench/stream.cpp
   bench/lattice_bench.cpp
-  bench/step_bench.cpp)
+  bench/step_bench.cpp
+  bench/render_bench.cpp)
 target_include_directories(rbcx_perf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rbcx_perf PUBLIC rbcx_lattice rbcx_sim)
+target_link_libraries(rbcx_perf PUBLIC rbcx_lattice rbcx_sim rbcx_render)
 rbcx_target_defaults(rbcx_perf)
 
 add_executable(rbcx

@@ -17,13 +17,14 @@ void append(void* ctx, void* data, int size) {
 }  // namespace
 
 void write_png(const std::string& path, const Image& img, int level) {
-  // Encode to memory with this call's level (stb keeps the level in a global: set it per call
+  // Encode to memory with this call's settings (stb keeps them in globals: set them per call
   // under a lock, as several writers may run).
   static std::mutex level_lock;
   std::vector<unsigned char> bytes;
   {
     std::lock_guard<std::mutex> g(level_lock);
     stbi_write_png_compression_level = level;
+    stbi_write_force_png_filter = level <= png_fast ? 0 : -1;  // no filter search when fast
     if (!stbi_write_png_to_func(append, &bytes, img.width, img.height, 4, img.rgba.data(), 4 * img.width))
       throw std::runtime_error(path + ": PNG encoding failed");
   }

@@ -12,9 +12,11 @@
 
 namespace rbcx::render {
 
-// zlib level 1-9; stb's default is 8 (about 60-110 ms per 1280x720 frame here), 2 is about ten
-// times faster for a few percent more bytes.
-inline constexpr int png_fast = 2;
+// Compression settings. png_small is stb's default (adaptive row filters, zlib level 8: about
+// 70 ms per 1280x720 frame here); png_fast skips the filter search and compresses lightly (about
+// 35 ms, files a few percent larger: stb's deflate gains nothing below level 5). Measured by
+// `rbcx bench render`.
+inline constexpr int png_fast = 1;
 inline constexpr int png_small = 8;
 
 // Throws std::runtime_error naming the file.

@@ -1,0 +1,102 @@
+#include "bench/render_bench.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+
+#include "membrane/shapes.hpp"
+#include "render/png.hpp"
+#include "render/renderer.hpp"
+#include "view/views.hpp"
+
+namespace rbcx::perf {
+
+namespace {
+using clock = std::chrono::steady_clock;
+double ms_since(clock::time_point t0) { return std::chrono::duration<double, std::milli>(clock::now() - t0).count(); }
+
+// A level-4 biconcave cell at 30 degrees in a shear flow with a vortex where the cell is
+// (tank-treading-like), on the 111 x 111 slice of a matched level-4 box.
+view::Snapshot test_snapshot() {
+  membrane::CellSpec c;
+  c.level = 4;
+  c.radius = 1.0;
+  c.theta0_deg = 30;
+  const membrane::Cell cell = membrane::make_cell(c);
+  view::Snapshot s;
+  s.positions = cell.mesh.nodes;
+  s.reference = cell.mesh.nodes;
+  s.triangles = cell.mesh.triangles;
+  s.marker = cell.marker;
+  s.G = 0.2;
+  s.t_star = 2.5;
+  s.flow.nx = s.flow.ny = 111;
+  s.flow.h = 10.0 / 111;
+  s.flow.x0 = s.flow.y0 = -0.5 * (s.flow.nx - 1) * s.flow.h;
+  for (int j = 0; j < s.flow.ny; ++j)
+    for (int i = 0; i < s.flow.nx; ++i) {
+      const double x = s.flow.x0 + i * s.flow.h, y = s.flow.y0 + j * s.flow.h, w = std::exp(-(x * x + y * y));
+      s.flow.u.push_back(y - w * y);
+      s.flow.u.push_back(w * x * 0.5);
+    }
+  return s;
+}
+}  // namespace
+
+RenderBenchResult bench_render(int width, int height, double seconds) {
+  RenderBenchResult r;
+  r.width = width;
+  r.height = height;
+  const view::Snapshot s = test_snapshot();
+  r.nodes = static_cast<int>(s.positions.cols());
+  view::ViewOptions o;
+  o.width = width;
+  o.height = height;
+  render::Renderer renderer;
+  view::Frame empty;
+  empty.width = width;
+  empty.height = height;
+  renderer.render(view::view_3d(s, o));  // warm-up: JIT-compiled shaders, buffers
+  renderer.render(empty);
+
+  render::Image img;
+  double view_total = 0, draw_total = 0;
+  const auto start = clock::now();
+  do {
+    auto t0 = clock::now();
+    const view::Frame f = view::view_3d(s, o);
+    view_total += ms_since(t0);
+    t0 = clock::now();
+    img = renderer.render(f);
+    draw_total += ms_since(t0);
+    ++r.frames;
+  } while (ms_since(start) < 1e3 * seconds);
+  r.view_ms = view_total / r.frames;
+  r.draw_ms = draw_total / r.frames;
+  int n_empty = 0;
+  const auto t_empty = clock::now();
+  do {
+    renderer.render(empty);
+    ++n_empty;
+  } while (ms_since(t_empty) < 250.0 * seconds);
+  r.empty_ms = ms_since(t_empty) / n_empty;
+
+  // PNG encoding of the last frame, as the async writer does it (to a temporary file).
+  const std::string tmp = (std::filesystem::temp_directory_path() / "rbcx_bench_render.png").string();
+  for (int level : {render::png_fast, render::png_small}) {
+    int n = 0;
+    const auto t0 = clock::now();
+    do {
+      render::write_png(tmp, img, level);
+      ++n;
+    } while (ms_since(t0) < 250.0 * seconds);
+    (level == render::png_fast ? r.png_fast_ms : r.png_default_ms) = ms_since(t0) / n;
+  }
+  std::filesystem::remove(tmp);
+  r.fps = 1e3 / (r.view_ms + r.draw_ms);
+  r.goal_ratio = r.fps / 10.0;
+  r.empty_ratio = (r.view_ms + r.draw_ms) / r.empty_ms;
+  return r;
+}
+
+}  // namespace rbcx::perf

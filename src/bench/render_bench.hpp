@@ -1,0 +1,19 @@
+#pragma once
+// Frames per second of the renderer for a level-4 cell with streamlines, split into building the
+// draw lists (view layer), drawing + read-back (GL), and PNG encoding at the fast and the default
+// zlib level; against an empty frame (clear and read-back only) measured in the same run, and
+// against the goal of 10 frames per second.
+namespace rbcx::perf {
+
+struct RenderBenchResult {
+  int width = 0, height = 0, nodes = 0, frames = 0;
+  double view_ms = 0, draw_ms = 0, empty_ms = 0;       // per frame
+  double png_fast_ms = 0, png_default_ms = 0;          // per frame, one encoding thread
+  double fps = 0;                                      // 1000 / (view_ms + draw_ms): PNGs go off-thread
+  double goal_ratio = 0;                               // fps / 10
+  double empty_ratio = 0;                              // (view_ms + draw_ms) / empty_ms
+};
+
+RenderBenchResult bench_render(int width, int height, double seconds);
+
+}  // namespace rbcx::perf
