@@ -161,7 +161,10 @@ Panel panel_3d(const Snapshot& s, const ViewOptions& o, Eigen::Vector2f min, Eig
   p.max = max;
   p.has_scene = true;
   const float aspect = (max.x() - min.x()) / (max.y() - min.y());
-  p.scene.camera = orbit_camera(o.orbit, aspect);
+  // Narrow panels (montages) step back so the cell still fits across.
+  Orbit orbit = o.orbit;
+  if (aspect < 1.4f) orbit.distance *= 1.4f / aspect;
+  p.scene.camera = orbit_camera(orbit, aspect);
   Legend legend;
   p.scene.meshes.push_back(membrane(s, o, legend));
   if (s.marker >= 0 && s.marker < s.positions.cols()) {
@@ -373,7 +376,10 @@ Frame view_montage(const std::vector<Snapshot>& shots, const ViewOptions& o, boo
     ok.caption = false;
     const std::string title = format("t* = %.2f", shots[k].t_star);
     Panel p = three_d ? panel_3d(shots[k], ok, min, max, size) : panel_profile(shots[k], ok, min, max, size, title);
-    if (three_d) p.overlay.texts.push_back({min + Eigen::Vector2f(0.5f * w, 0.3f * size), title, ink, size, Align::centre});
+    if (three_d) {
+      p.overlay.texts.push_back({min + Eigen::Vector2f(0.5f * w, 0.3f * size), title, ink, size, Align::centre});
+      if (k % cols) p.overlay.lines.push_back({{min, Eigen::Vector2f(min.x(), max.y())}, grey, 1.0f, false});
+    }
     f.panels.push_back(std::move(p));
   }
   return f;
