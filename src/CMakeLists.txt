@@ -120,7 +120,8 @@ add_executable(rbcx
   app/cmd_check.cpp
   app/cmd_run.cpp
   app/cmd_render.cpp
-  app/results_view.cpp)
+  app/results_view.cpp
+  app/run_output.cpp)
 target_compile_definitions(rbcx PRIVATE RBCX_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rbcx PRIVATE rbcx_perf rbcx_scene rbcx_io rbcx_render)
 rbcx_target_defaults(rbcx)

@@ -13,11 +13,10 @@
 #include <string>
 
 #include "app/commands.hpp"
-#include "io/results.hpp"
+#include "app/run_output.hpp"
 #include "scene/scene.hpp"
 #include "sim/regime.hpp"
 #include "sim/simulation.hpp"
-#include "sim/slice.hpp"
 
 namespace rbcx::app {
 
@@ -72,35 +71,11 @@ int cmd_run(int argc, char** argv) {
   const sim::LatticeUnits& u = run.units();
   std::filesystem::create_directories(out);
   const std::string h5 = out + "/results.h5";
-
-  io::RunInfo info;
-  info.G = sc.G;
-  info.Re = sc.Re;
-  info.C = sc.C;
-  info.theta0_deg = sc.theta0_deg;
-  info.mesh_level = sc.mesh_level;
-  info.mesh_nodes = run.cell().mesh.size();
-  info.R_lattice = sc.resolution;
-  info.tau = u.tau;
-  info.lattice_shape[0] = info.lattice_shape[1] = info.lattice_shape[2] = u.n;
-  info.threads = omp_get_max_threads();
-  info.marker_node = sim::has(sc.effects, sim::Effect::marker) ? run.cell().marker : -1;
-  info.scene_toml = scene::to_toml(sc);
-  info.rbcx_version = RBCX_VERSION;
-  const bool slices = sim::has(sc.effects, sim::Effect::flow_field);
-  if (slices) {
-    info.slice_nx = info.slice_ny = u.n;
-    info.slice_x0_R = -0.5 * (u.n - 1) / sc.resolution;
-    info.slice_spacing_R = 1.0 / sc.resolution;
-  }
-  membrane::Mesh ref_R = run.cell().mesh;
-  ref_R.nodes /= sc.resolution;
-  io::ResultsWriter results(h5, info, ref_R);
+  RunOutput results(h5, sc, run);
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   const bool tty = isatty(STDOUT_FILENO);
-  const double centre = 0.5 * (u.n - 1);
   const long total_steps = static_cast<long>(std::ceil(sc.t_end * u.steps_per_tstar - 1e-9));
   std::printf("rbcx run %s: %d^3 lattice, %d nodes, %ld steps to t* = %g -> %s\n", sc.source.c_str(), u.n,
               run.cell().mesh.size(), total_steps, sc.t_end, h5.c_str());
@@ -108,35 +83,7 @@ int cmd_run(int argc, char** argv) {
 
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
-  std::vector<double> ts, thetas, markers;  // for the regime at the end
-  auto record = [&](bool snapshot) {
-    const sim::Diagnostics d = run.diagnostics();
-    ts.push_back(d.t_star);
-    thetas.push_back(d.section.theta_deg);
-    markers.push_back(d.marker_angle_deg);
-    io::Sample row{d.t_star, d.section.D_xy, d.section.theta_deg, d.marker_angle_deg, d.volume_rel, d.area_rel};
-    row.energy_elastic = d.energy.elastic;
-    row.energy_bending = d.energy.bending;
-    row.energy_area = d.energy.area;
-    row.energy_volume = d.energy.volume;
-    row.min_angle_deg = d.min_angle_deg;
-    row.lattice_mass = d.lattice_mass;
-    row.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    results.append(row);
-    if (snapshot) {
-      membrane::Points x = (run.positions().array() - centre) / sc.resolution;
-      if (!slices) {
-        results.snapshot(d.t_star, x);
-      } else {
-        // Lattice velocities to units of gammadot R, the edge where units change.
-        sim::VelocitySlice v = sim::centre_slice(run.lattice());
-        for (double& c : v.u) c /= u.gammadot * sc.resolution;
-        results.snapshot(d.t_star, x, v.u.data());
-      }
-    }
-  };
-
-  record(sc.snapshot_every > 0);
+  results.sample(run, sc.snapshot_every > 0);
   long next_output = 1, next_snapshot = 1;
   int last_decile = 0;
   std::string stopped;
@@ -155,11 +102,11 @@ int cmd_run(int argc, char** argv) {
       break;
     }
     const bool snap = sc.snapshot_every > 0 && run.t_star() >= next_snapshot * sc.snapshot_every - 1e-9;
-    record(snap);
+    results.sample(run, snap);
     if (snap) ++next_snapshot;
     ++next_output;
     const double wall = std::chrono::duration<double>(clock::now() - t0).count();
-    results.progress(run.steps(), wall);
+    results.progress(run);
     const double rate = run.steps() / std::max(wall, 1e-9);
     const double left = (total_steps - run.steps()) / std::max(rate, 1e-9);
     if (tty) {
@@ -177,14 +124,8 @@ int cmd_run(int argc, char** argv) {
     }
   }
   const double wall = std::chrono::duration<double>(clock::now() - t0).count();
-  results.progress(run.steps(), wall);
-  const sim::Regime regime = sim::classify(ts, thetas, markers);
-  results.attribute("regime", sim::name(regime.motion));
-  results.attribute("regime_period", regime.period);
-  results.attribute("regime_amplitude_deg", regime.amplitude_deg);
-  results.finish();
-  io::write_xdmf(out + "/results.xdmf", "results.h5", run.cell().mesh.size(),
-                 static_cast<int>(run.cell().mesh.triangles.size()), io::read_snapshot_times(h5));
+  results.progress(run);
+  const sim::Regime regime = results.finish();
   if (tty) std::printf("\n");
   if (!stopped.empty()) {
     std::fprintf(stderr, "rbcx run: %s at t* = %.4g; results so far are in %s\n", stopped.c_str(), run.t_star(), h5.c_str());

@@ -57,6 +57,7 @@ hid_t extendible(hid_t parent, const char* name, int rank, const hsize_t* chunk,
   hid_t sp = H5Screate_simple(rank, dims, maxd);
   hid_t pl = H5Pcreate(H5P_DATASET_CREATE);
   H5Pset_chunk(pl, rank, chunk);
+  H5Pset_obj_track_times(pl, 0);  // no creation times: the same run gives the same bytes
   hid_t d = check_id(H5Dcreate2(parent, name, H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, pl, H5P_DEFAULT), name);
   H5Pclose(pl);
   H5Sclose(sp);
@@ -99,19 +100,23 @@ ResultsWriter::ResultsWriter(const std::string& path, const RunInfo& info, const
   attr_string(file_, "scene_toml", info.scene_toml);
   attr_string(file_, "rbcx_version", info.rbcx_version);
 
-  hid_t mesh = H5Gcreate2(file_, "mesh", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  // Objects carry no creation times, so a deterministic run writes an identical file.
+  hid_t gpl = H5Pcreate(H5P_GROUP_CREATE), dpl = H5Pcreate(H5P_DATASET_CREATE);
+  H5Pset_obj_track_times(gpl, 0);
+  H5Pset_obj_track_times(dpl, 0);
+  hid_t mesh = H5Gcreate2(file_, "mesh", H5P_DEFAULT, gpl, H5P_DEFAULT);
   {
     std::vector<int> tri;
     for (const auto& t : ref.triangles) tri.insert(tri.end(), t.begin(), t.end());
     hsize_t d[2] = {ref.triangles.size(), 3};
     hid_t sp = H5Screate_simple(2, d, nullptr);
-    hid_t ds = H5Dcreate2(mesh, "triangles", H5T_NATIVE_INT, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    hid_t ds = H5Dcreate2(mesh, "triangles", H5T_NATIVE_INT, sp, H5P_DEFAULT, dpl, H5P_DEFAULT);
     check(H5Dwrite(ds, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, tri.data()), "mesh/triangles");
     H5Dclose(ds);
     H5Sclose(sp);
     d[0] = static_cast<hsize_t>(ref.size());
     sp = H5Screate_simple(2, d, nullptr);
-    ds = H5Dcreate2(mesh, "reference", H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    ds = H5Dcreate2(mesh, "reference", H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, dpl, H5P_DEFAULT);
     // Eigen's Matrix3Xd is column-major 3 x Nn: exactly Nn x 3 row-major.
     check(H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, ref.nodes.data()), "mesh/reference");
     H5Dclose(ds);
@@ -119,11 +124,11 @@ ResultsWriter::ResultsWriter(const std::string& path, const RunInfo& info, const
   }
   H5Gclose(mesh);
 
-  hid_t ts = H5Gcreate2(file_, "timeseries", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  hid_t ts = H5Gcreate2(file_, "timeseries", H5P_DEFAULT, gpl, H5P_DEFAULT);
   const hsize_t chunk1[1] = {256};
   for (int k = 0; k < sample_fields; ++k) series_[k] = extendible(ts, series_names[k], 1, chunk1, nullptr);
   H5Gclose(ts);
-  hid_t sn = H5Gcreate2(file_, "snapshots", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  hid_t sn = H5Gcreate2(file_, "snapshots", H5P_DEFAULT, gpl, H5P_DEFAULT);
   snap_t_ = extendible(sn, "t_star", 1, chunk1, nullptr);
   const hsize_t tail[2] = {static_cast<hsize_t>(nodes_), 3};
   const hsize_t chunk3[3] = {1, static_cast<hsize_t>(nodes_), 3};
@@ -140,6 +145,8 @@ ResultsWriter::ResultsWriter(const std::string& path, const RunInfo& info, const
     attr_double(snap_u_, "spacing_R", info.slice_spacing_R);
   }
   H5Gclose(sn);
+  H5Pclose(gpl);
+  H5Pclose(dpl);
   H5Fflush(file_, H5F_SCOPE_GLOBAL);
 }
 

@@ -239,6 +239,14 @@ std::array<double, 3> Lattice<T>::momentum() const {
 }
 
 template <class T>
+void Lattice<T>::set_wall_speed(double u) {
+  Params q = p_;
+  q.wall_speed = u;
+  validate(q);
+  p_ = q;
+}
+
+template <class T>
 void Lattice<T>::step() {
   SweepArgs<T> a;
   a.f = f_.get();

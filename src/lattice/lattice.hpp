@@ -38,6 +38,10 @@ class Lattice {
   std::size_t cells() const { return n_; }
   long steps() const { return steps_; }
   // Shear rate of the wall-driven Couette flow, 2 U / ny (walls ny apart).
+  // Changes the wall speed from the next step on (a live change of the shear rate); validated
+  // like Params::wall_speed, throws std::invalid_argument.
+  void set_wall_speed(double u);
+  double wall_speed() const { return p_.wall_speed; }
   double shear_rate() const { return p_.walls ? 2.0 * p_.wall_speed / p_.ny : 0.0; }
   // y of a cell centre measured from the channel centre (the seed's y in u = gammadot y).
   double y_centred(int y) const { return y - 0.5 * (p_.ny - 1); }

@@ -2,7 +2,8 @@
 
 namespace rbcx::membrane {
 
-Membrane::Membrane(const Mesh& ref, const MembraneParams& p) : elastic_(ref, p.law) {
+Membrane::Membrane(const Mesh& ref, const MembraneParams& p) {
+  if (p.elastic) elastic_.emplace(ref, p.law);
   if (p.kappa > 0.0) bending_.emplace(ref, p.kappa, p.bending_reference);
   if (p.k_area > 0.0 || p.k_local_area > 0.0) area_.emplace(ref, p.k_area, p.k_local_area);
   if (p.k_volume > 0.0) volume_.emplace(ref, p.k_volume);
@@ -11,7 +12,7 @@ Membrane::Membrane(const Mesh& ref, const MembraneParams& p) : elastic_(ref, p.l
 EnergyBudget Membrane::forces(const Points& x, Points& f) const {
   f.setZero(3, x.cols());
   EnergyBudget e;
-  e.elastic = elastic_.add_forces(x, f);
+  if (elastic_) e.elastic = elastic_->add_forces(x, f);
   if (bending_) e.bending = bending_->add_forces(x, f);
   if (area_) e.area = area_->add_forces(x, f);
   if (volume_) e.volume = volume_->add_forces(x, f);
@@ -20,7 +21,7 @@ EnergyBudget Membrane::forces(const Points& x, Points& f) const {
 
 EnergyBudget Membrane::energy(const Points& x) const {
   EnergyBudget e;
-  e.elastic = elastic_.energy(x);
+  if (elastic_) e.elastic = elastic_->energy(x);
   if (bending_) e.bending = bending_->energy(x);
   if (area_) e.area = area_->global_energy(x) + area_->local_energy(x);
   if (volume_) e.volume = volume_->energy(x);

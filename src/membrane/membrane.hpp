@@ -11,6 +11,7 @@ namespace rbcx::membrane {
 
 struct MembraneParams {
   ElasticLaw law = Skalak{1.0, 1.0};
+  bool elastic = true;  // false: no in-plane elastic term (the effect "elasticity" off)
   double kappa = 0.0;  // Helfrich bending modulus (energy); 0 = no bending term
   BendingReference bending_reference = BendingReference::shape;
   double k_area = 0.0;        // global area penalty (energy / area); 0 = off
@@ -32,13 +33,13 @@ class Membrane {
   EnergyBudget forces(const Points& x, Points& f) const;
   EnergyBudget energy(const Points& x) const;
 
-  const Elasticity& elasticity() const { return elastic_; }
+  const Elasticity* elasticity() const { return elastic_ ? &*elastic_ : nullptr; }
   const Bending* bending() const { return bending_ ? &*bending_ : nullptr; }
   bool has_area_penalty() const { return area_.has_value(); }
   bool has_volume_penalty() const { return volume_.has_value(); }
 
  private:
-  Elasticity elastic_;
+  std::optional<Elasticity> elastic_;
   std::optional<Bending> bending_;
   std::optional<AreaPenalty> area_;
   std::optional<VolumePenalty> volume_;

@@ -272,6 +272,7 @@ sim::RunSetup run_setup(const Scene& s) {
   r.cell.theta0_deg = s.theta0_deg;
   r.law = s.law;
   r.C = s.C;
+  r.elastic = sim::has(s.effects, sim::Effect::elasticity);
   r.kernel = coupling::parse_kernel(s.kernel);
   r.collision = s.collision == "bgk" ? lattice::Collision::bgk : lattice::Collision::trt;
   return r;

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 namespace rbcx::sim {
 
@@ -15,6 +16,7 @@ membrane::Cell build_cell(const RunSetup& s) {
 membrane::MembraneParams membrane_params(const RunSetup& s, const LatticeUnits& u) {
   membrane::MembraneParams p;
   p.law = membrane::make_law(s.law, u.Es, s.C);
+  p.elastic = s.elastic;
   p.kappa = u.kappa;
   return p;
 }
@@ -61,6 +63,7 @@ void Simulation::step() {
   X_ += U_;
   const auto t4 = clock::now();
   lat_.step();
+  t_star_ += units_.gammadot;
   const auto t5 = clock::now();
   times_.membrane += seconds(t0, t1);
   times_.spread += seconds(t1, t2);
@@ -70,8 +73,23 @@ void Simulation::step() {
 }
 
 void Simulation::run_to(double t) {
-  const long target = static_cast<long>(std::ceil(t / units_.gammadot - 1e-9));
-  while (lat_.steps() < target) step();
+  while (t_star_ < t - 1e-9 * units_.gammadot) step();
+}
+
+void Simulation::retune(const RunSetup& s) {
+  const RunSetup& o = setup_;
+  const bool same_geometry = s.flow.radius == o.flow.radius && s.flow.box == o.flow.box && s.flow.tau == o.flow.tau &&
+                             s.cell.shape == o.cell.shape && s.cell.aspect == o.cell.aspect &&
+                             s.cell.level == o.cell.level && s.cell.theta0_deg == o.cell.theta0_deg &&
+                             s.kernel == o.kernel && s.collision == o.collision;
+  if (!same_geometry)
+    throw std::invalid_argument("this change needs a restart of the cell (mesh, shape, theta0, box, resolution, tau, "
+                                "kernel or collision differ)");
+  const LatticeUnits u = derive(s.flow);
+  lat_.set_wall_speed(u.wall_speed);  // validates the Mach number; throws before anything changes
+  units_ = u;
+  setup_ = s;
+  membrane_ = membrane::Membrane(cell_.mesh, membrane_params(s, units_));
 }
 
 Diagnostics Simulation::diagnostics() const {

@@ -24,6 +24,7 @@ struct RunSetup {
   membrane::CellSpec cell;  // radius is ignored: flow.radius sets it (in lattice spacings)
   std::string law = "skalak";
   double C = 1.0;
+  bool elastic = true;  // the effect "elasticity"
   coupling::Kernel kernel = coupling::Kernel::four_point;
   lattice::Collision collision = lattice::Collision::trt;
   int threads = 0;
@@ -56,8 +57,16 @@ class Simulation {
   // Steps until t* >= t (rounding the number of steps up).
   void run_to(double t_star);
 
+  // Changes what can change without restarting the cell: G and Re (so the shear rate and the
+  // membrane moduli), bending, the law and C, the effect "elasticity". Everything else (cell,
+  // mesh, box, resolution, tau, kernel, collision) must equal the current setup, or this throws
+  // std::invalid_argument saying a restart is needed. Applies from the next step on.
+  void retune(const RunSetup& s);
+
   long steps() const { return lat_.steps(); }
-  double t_star() const { return static_cast<double>(lat_.steps()) * units_.gammadot; }
+  // t* = integral of gammadot dt: the sum over steps, since a retune may change gammadot.
+  double t_star() const { return t_star_; }
+  const RunSetup& setup() const { return setup_; }
   const LatticeUnits& units() const { return units_; }
   const membrane::Cell& cell() const { return cell_; }
   const membrane::Points& positions() const { return X_; }  // lattice coordinates
@@ -74,6 +83,7 @@ class Simulation {
   coupling::Spreader<double> spreader_;
   membrane::Points X_, F_, U_;
   double V0_ = 0, A0_ = 0;
+  double t_star_ = 0;
   StepTimes times_;
 };
 

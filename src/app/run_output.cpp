@@ -1,0 +1,88 @@
+#include "app/run_output.hpp"
+
+#include <omp.h>
+
+#include <filesystem>
+
+#include "sim/slice.hpp"
+
+namespace rbcx::app {
+
+RunOutput::RunOutput(const std::string& h5, const scene::Scene& sc, const sim::Simulation& run)
+    : h5_(h5), scene_(sc) {
+  const std::filesystem::path p(h5);
+  xdmf_ = (p.parent_path() / (p.stem().string() + ".xdmf")).string();
+  const sim::LatticeUnits& u = run.units();
+  io::RunInfo info;
+  info.G = sc.G;
+  info.Re = sc.Re;
+  info.C = sc.C;
+  info.theta0_deg = sc.theta0_deg;
+  info.mesh_level = sc.mesh_level;
+  info.mesh_nodes = run.cell().mesh.size();
+  info.R_lattice = sc.resolution;
+  info.tau = u.tau;
+  info.lattice_shape[0] = info.lattice_shape[1] = info.lattice_shape[2] = u.n;
+  info.threads = omp_get_max_threads();
+  info.marker_node = sim::has(sc.effects, sim::Effect::marker) ? run.cell().marker : -1;
+  info.scene_toml = scene::to_toml(sc);
+  info.rbcx_version = RBCX_VERSION;
+  slices_ = sim::has(sc.effects, sim::Effect::flow_field);
+  if (slices_) {
+    info.slice_nx = info.slice_ny = u.n;
+    info.slice_x0_R = -0.5 * (u.n - 1) / sc.resolution;
+    info.slice_spacing_R = 1.0 / sc.resolution;
+  }
+  membrane::Mesh ref = run.cell().mesh;
+  ref.nodes /= sc.resolution;
+  nodes_ = ref.size();
+  triangles_ = static_cast<int>(ref.triangles.size());
+  writer_ = std::make_unique<io::ResultsWriter>(h5, info, ref);
+}
+
+double RunOutput::wall() const {
+  return deterministic_ ? 0.0 : std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+}
+
+void RunOutput::sample(const sim::Simulation& run, bool snapshot) {
+  const sim::Diagnostics d = run.diagnostics();
+  t_.push_back(d.t_star);
+  theta_.push_back(d.section.theta_deg);
+  marker_.push_back(d.marker_angle_deg);
+  io::Sample row{d.t_star, d.section.D_xy, d.section.theta_deg, d.marker_angle_deg, d.volume_rel, d.area_rel};
+  row.energy_elastic = d.energy.elastic;
+  row.energy_bending = d.energy.bending;
+  row.energy_area = d.energy.area;
+  row.energy_volume = d.energy.volume;
+  row.min_angle_deg = d.min_angle_deg;
+  row.lattice_mass = d.lattice_mass;
+  row.wall_seconds = wall();
+  writer_->append(row);
+  if (!snapshot) return;
+  const double centre = 0.5 * (run.units().n - 1), R = scene_.resolution;
+  const membrane::Points x = (run.positions().array() - centre) / R;
+  if (!slices_) {
+    writer_->snapshot(d.t_star, x);
+    return;
+  }
+  // Lattice velocities to units of gammadot R: the edge where units change.
+  sim::VelocitySlice v = sim::centre_slice(run.lattice());
+  for (double& c : v.u) c /= run.units().gammadot * R;
+  writer_->snapshot(d.t_star, x, v.u.data());
+}
+
+void RunOutput::progress(const sim::Simulation& run) { writer_->progress(run.steps(), wall()); }
+
+sim::Regime RunOutput::finish() {
+  const sim::Regime regime = sim::classify(t_, theta_, marker_);
+  if (finished_) return regime;
+  finished_ = true;
+  writer_->attribute("regime", sim::name(regime.motion));
+  writer_->attribute("regime_period", regime.period);
+  writer_->attribute("regime_amplitude_deg", regime.amplitude_deg);
+  writer_->finish();
+  io::write_xdmf(xdmf_, std::filesystem::path(h5_).filename().string(), nodes_, triangles_, io::read_snapshot_times(h5_));
+  return regime;
+}
+
+}  // namespace rbcx::app

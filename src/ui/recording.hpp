@@ -1,0 +1,58 @@
+#pragma once
+// A recording: a TOML timeline that plays a scene headless, changing the panel's state at given
+// t* and capturing frames, a movie and the results file. Parsed and checked completely before
+// anything runs; errors carry file:line:column and the key.
+//
+//   description = "..."                      shown by `rbcx play --list`
+//   scene = "../assets/scenes/x.toml"        relative to the recording file
+//   [overrides]  cell.mesh_level = 3 ...     scene keys, as `--set` would give them
+//   [preset.quick] / [preset.full]           more overrides, picked by `--preset`
+//   [capture]    every (t*), t_end (t*), size = "WxH", outputs = ["frames", "movie", "results"],
+//                tstar_per_second (movie pace), png = "fast" | "small"
+//   [[variant]]  label, [variant.overrides]: several cells side by side (up to 4), one solver each
+//   [[at]]       t (t*), and any of: G, theta0_deg, mesh_level, view = "3d" | "profile",
+//                colour, flow, azimuth, elevation, distance, panel (shown or hidden)
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace rbcx::ui {
+
+struct RecordingError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// One timeline entry: what changes at t*. Unset fields keep their value.
+struct Change {
+  double t = 0;
+  std::optional<double> G, theta0_deg;
+  std::optional<int> mesh_level;
+  std::optional<std::string> view, colour, flow;
+  std::optional<float> azimuth, elevation, distance;
+  std::optional<bool> panel;
+  std::string where;  // file:line for messages
+};
+
+struct Variant {
+  std::string label;
+  std::vector<std::string> overrides;  // "key=value"
+};
+
+struct Recording {
+  std::string path, description, scene_path;
+  std::vector<std::string> overrides;  // base overrides, then the preset's
+  std::vector<std::string> presets;    // the names defined
+  double every = 0.1, t_end = 0;       // t_end 0: the scene's run.t_end
+  int width = 1280, height = 720;
+  bool frames = true, movie = true, results = true;
+  double tstar_per_second = 1.0;
+  bool png_small = false;
+  std::vector<Variant> variants;       // empty: one cell
+  std::vector<Change> timeline;        // sorted by t (checked increasing)
+};
+
+// Throws RecordingError. `preset` ("" for none) must be one the file defines.
+Recording load_recording(const std::string& path, const std::string& preset = "");
+
+}  // namespace rbcx::ui
