@@ -104,6 +104,16 @@ target_include_directories(rbcx_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${IMGU
 target_link_libraries(rbcx_render PUBLIC rbcx_view PkgConfig::OSMESA ${IMGUI_LIBRARY} ${STB_LIBRARY} Threads::Threads)
 rbcx_target_defaults(rbcx_render)
 
+# Exploration and playback: solver thread, frame hand-over, command queue, the ImGui panel,
+# recordings. Knows no files beyond the recording and scene it parses.
+add_library(rbcx_ui STATIC
+  ui/recording.cpp
+  ui/session.cpp
+  ui/panel.cpp)
+target_include_directories(rbcx_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rbcx_ui PUBLIC rbcx_scene rbcx_render Threads::Threads PRIVATE tomlplusplus::tomlplusplus)
+rbcx_target_defaults(rbcx_ui)
+
 # Measurements shared by `rbcx bench` and the Google Benchmark targets.
 add_library(rbcx_perf STATIC
   bench/stream.cpp
@@ -121,7 +131,8 @@ add_executable(rbcx
   app/cmd_run.cpp
   app/cmd_render.cpp
   app/results_view.cpp
-  app/run_output.cpp)
-target_compile_definitions(rbcx PRIVATE RBCX_VERSION="${PROJECT_VERSION}")
-target_link_libraries(rbcx PRIVATE rbcx_perf rbcx_scene rbcx_io rbcx_render)
+  app/run_output.cpp
+  app/cmd_play.cpp)
+target_compile_definitions(rbcx PRIVATE RBCX_VERSION="${PROJECT_VERSION}" RBCX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(rbcx PRIVATE rbcx_perf rbcx_scene rbcx_io rbcx_render rbcx_ui)
 rbcx_target_defaults(rbcx)

@@ -9,6 +9,8 @@ int cmd_bench(int argc, char** argv);
 int cmd_check(int argc, char** argv);
 int cmd_run(int argc, char** argv);
 int cmd_render(int argc, char** argv);
+int cmd_play(int argc, char** argv);
+int cmd_default();  // `rbcx` with no arguments
 
 // Thrown for bad command-line input; main() prints it with the usage hint and exits 2.
 struct UsageError {

@@ -20,6 +20,8 @@ constexpr Command commands[] = {
      rbcx::app::cmd_run},
     {"check", "what a scene becomes in lattice units, its validity and cost, without running",
      rbcx::app::cmd_check},
+    {"play", "play a recording headless: `rbcx play recordings/NAME.toml [--out DIR]` -> frames, movie, results",
+     rbcx::app::cmd_play},
     {"render", "figures, frames and movies from results: `rbcx render DIR/results.h5 --view 3d|profile|montage|plot`",
      rbcx::app::cmd_render},
     {"bench", "measure speed: `rbcx bench lattice` (MLUPS and memory roofline)", rbcx::app::cmd_bench},
@@ -28,7 +30,8 @@ constexpr Command commands[] = {
 void print_help() {
   std::printf(
       "rbcx %s: one red blood cell in simple shear flow (IB-LBM + FEM)\n\n"
-      "usage: rbcx <command> [options]    (rbcx <command> --help for its options)\n\ncommands:\n",
+      "usage: rbcx <command> [options]    (rbcx <command> --help for its options)\n"
+      "       rbcx                         plays the default recording (quick preset) into rbcx-out/\n\ncommands:\n",
       RBCX_VERSION);
   for (const Command& c : commands) std::printf("  %-8s %s\n", c.name, c.summary);
 }
@@ -36,8 +39,8 @@ void print_help() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") ||
-      !std::strcmp(argv[1], "help")) {
+  if (argc < 2) return rbcx::app::cmd_default();
+  if (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "help")) {
     print_help();
     return 0;
   }

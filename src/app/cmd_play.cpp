@@ -1,0 +1,268 @@
+// `rbcx play RECORDING.toml [--out DIR] [--preset NAME]`, `rbcx play --list`, and `rbcx` with no
+// arguments: a recording played headless into frames, a movie and results files.
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/commands.hpp"
+#include "app/run_output.hpp"
+#include "render/movie.hpp"
+#include "render/png.hpp"
+#include "render/renderer.hpp"
+#include "ui/panel.hpp"
+#include "ui/recording.hpp"
+#include "ui/session.hpp"
+#include "view/views.hpp"
+
+namespace rbcx::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* play_usage =
+    "usage: rbcx play RECORDING.toml [--out DIR] [--preset NAME]\n"
+    "       rbcx play --list\n"
+    "Plays a recording headless: the scene is simulated on a solver thread while every frame time's\n"
+    "snapshot is rendered with the panel, into DIR/frames/*.png, DIR/movie.mp4 and DIR/results.h5\n"
+    "(DIR defaults to rbcx-out/NAME). Frames are lossless and deterministic: the same recording\n"
+    "gives the same frames on any machine. --preset picks one of the recording's presets (e.g.\n"
+    "quick: coarse meshes, minutes; full: the paper's resolution). --list describes recordings/.\n";
+
+std::atomic<int> play_signal{0};
+extern "C" void on_play_signal(int sig) { play_signal = sig; }
+
+// Where the shipped recordings are: ./recordings, else the source tree's.
+fs::path recordings_dir() {
+  if (fs::is_directory("recordings")) return "recordings";
+  return fs::path(RBCX_SOURCE_DIR) / "recordings";
+}
+
+int list_recordings() {
+  const fs::path dir = recordings_dir();
+  std::vector<fs::path> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.path().extension() == ".toml") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  std::printf("recordings in %s:\n", dir.string().c_str());
+  for (const fs::path& p : files) {
+    try {
+      const ui::Recording r = ui::load_recording(p.string());
+      std::string presets;
+      for (const std::string& s : r.presets) presets += (presets.empty() ? "" : ", ") + s;
+      std::printf("  %-40s %s%s\n", fs::relative(p, dir).string().c_str(), r.description.c_str(),
+                  presets.empty() ? "" : (" [presets: " + presets + "]").c_str());
+    } catch (const std::exception& e) {
+      std::printf("  %-40s (invalid: %s)\n", fs::relative(p, dir).string().c_str(), e.what());
+    }
+  }
+  return 0;
+}
+
+// What the renderer shows, changed by the timeline's view entries at frame times.
+struct Look {
+  view::ViewOptions options;
+  std::string view = "3d";
+  bool panel = true;
+};
+
+void apply_look(const ui::Change& c, Look& l) {
+  if (c.view) l.view = *c.view;
+  if (c.colour) l.options.colour = view::parse_node_scalar(*c.colour);
+  if (c.flow) l.options.flow = view::parse_flow(*c.flow);
+  if (c.azimuth) l.options.orbit.azimuth_deg = *c.azimuth;
+  if (c.elevation) l.options.orbit.elevation_deg = *c.elevation;
+  if (c.distance) l.options.orbit.distance = *c.distance;
+  if (c.panel) l.panel = *c.panel;
+}
+
+}  // namespace
+
+int play(const std::string& path, std::string out, const std::string& preset) {
+  // Everything is parsed and checked before any simulation starts.
+  const ui::Recording rec = ui::load_recording(path, preset);
+  if (out.empty()) out = (fs::path("rbcx-out") / fs::path(path).stem()).string();
+  std::vector<ui::Variant> variants = rec.variants;
+  if (variants.empty()) variants.push_back({"", {}});
+  const int n = static_cast<int>(variants.size());
+
+  // The timeline: cell changes go to the sessions (applied by the solver at their t*); view
+  // changes are applied here, at the first frame at or after their t*.
+  std::vector<ui::Command> cell_changes;
+  for (const ui::Change& c : rec.timeline) {
+    using K = ui::Command::Kind;
+    if (c.G) cell_changes.push_back({K::set_G, *c.G, "", true, c.t});
+    if (c.theta0_deg) cell_changes.push_back({K::set_theta0, *c.theta0_deg, "", true, c.t});
+    if (c.mesh_level) cell_changes.push_back({K::set_mesh_level, static_cast<double>(*c.mesh_level), "", true, c.t});
+  }
+
+  fs::create_directories(out);
+  std::vector<std::unique_ptr<ui::Session>> sessions;
+  std::vector<std::vector<std::unique_ptr<RunOutput>>> outputs(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    std::vector<std::string> ov = rec.overrides;
+    ov.insert(ov.end(), variants[k].overrides.begin(), variants[k].overrides.end());
+    ui::SessionOptions so;
+    so.frame_every = rec.every;
+    so.t_end = rec.t_end;
+    so.lossless = true;
+    so.threads = n > 1 ? 1 : 0;
+    so.timeline = cell_changes;
+    if (rec.results) {
+      auto& outs = outputs[static_cast<std::size_t>(k)];
+      // results.h5 (results_2.h5, ... for more variants); a restarted cell (new mesh or theta0)
+      // continues in results_restart1.h5, ...
+      so.hooks.begin = [&outs, out, k](const scene::Scene& sc, const sim::Simulation& s) {
+        std::string name = k == 0 ? "results" : "results_" + std::to_string(k + 1);
+        if (!outs.empty()) name += "_restart" + std::to_string(outs.size());
+        outs.push_back(std::make_unique<RunOutput>(out + "/" + name + ".h5", sc, s));
+        outs.back()->set_deterministic(true);
+      };
+      so.hooks.sample = [&outs](const sim::Simulation& s, bool snap) { outs.back()->sample(s, snap); };
+      so.hooks.end = [&outs](const sim::Simulation& s) {
+        outs.back()->progress(s);
+        outs.back()->finish();
+      };
+    }
+    sessions.push_back(std::make_unique<ui::Session>(rec.scene_path, ov, so));
+  }
+  for (const std::string& w : sessions.front()->initial_scene().warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+
+  const double t_end = rec.t_end > 0 ? rec.t_end : sessions.front()->initial_scene().t_end;
+  const long expected = static_cast<long>(std::floor(t_end / rec.every + 1e-9)) + 1;
+  std::printf("rbcx play %s: %d cell%s, t* = 0 to %g, a frame every %g t* (%ld frames), %dx%d -> %s\n", path.c_str(), n,
+              n > 1 ? "s side by side" : "", t_end, rec.every, expected, rec.width, rec.height, out.c_str());
+  std::fflush(stdout);
+
+  render::Renderer renderer;
+  std::unique_ptr<render::MovieWriter> movie;
+  if (rec.movie) movie = std::make_unique<render::MovieWriter>(out + "/movie.mp4", rec.width, rec.height,
+                                                                rec.tstar_per_second / rec.every);
+  if (rec.frames) fs::create_directories(out + "/frames");
+  render::AsyncPngWriter pngs(rec.png_small ? render::png_small : render::png_fast);
+  std::signal(SIGINT, on_play_signal);
+  std::signal(SIGTERM, on_play_signal);
+  for (auto& s : sessions) s->start();
+
+  Look look;
+  look.options.width = rec.width;
+  look.options.height = rec.height;
+  std::size_t next_change = 0;
+  long frames = 0;
+  std::string error;
+  std::vector<ui::Frame> fr(static_cast<std::size_t>(n));
+  for (bool more = true; more && !play_signal;) {
+    for (int k = 0; k < n; ++k) more = sessions[k]->next(fr[static_cast<std::size_t>(k)]) && more;
+    if (!more) break;
+    for (const ui::Frame& f : fr)
+      if (!f.error.empty()) error = f.error;
+    if (!error.empty()) break;
+    while (next_change < rec.timeline.size() && rec.timeline[next_change].t <= fr[0].t_star + 1e-9)
+      apply_look(rec.timeline[next_change++], look);
+    // The frame: one cell with the panel beside it, or the variants side by side.
+    view::Frame frame;
+    std::function<void()> widgets;
+    if (n == 1) {
+      view::ViewOptions o = look.options;
+      const ui::Frame& f = fr[0];
+      frame = look.view == "profile" ? view::view_profile(f.snapshot, o) : view::view_3d(f.snapshot, o);
+      if (look.panel) {
+        // The panel takes the right of the frame: draw the cell in the rest.
+        const float pw = std::max(260.0f, 0.27f * rec.width) + 16;
+        view::ViewOptions narrow = o;
+        narrow.width = rec.width - static_cast<int>(pw);
+        view::Frame left = look.view == "profile" ? view::view_profile(f.snapshot, narrow) : view::view_3d(f.snapshot, narrow);
+        frame.panels = left.panels;
+        ui::PanelView pv;
+        pv.view = look.view;
+        pv.colour = view::name(look.options.colour);
+        widgets = [&f, pv, &rec] { ui::draw_panel(f, pv, rec.width, rec.height); };
+      }
+    } else {
+      std::vector<view::Snapshot> shots;
+      for (const ui::Frame& f : fr) shots.push_back(f.snapshot);
+      frame = view::view_montage(shots, look.options, look.view != "profile");
+      for (int k = 0; k < n; ++k) {
+        view::Panel& p = frame.panels[static_cast<std::size_t>(k)];
+        p.overlay.texts.back().text = variants[k].label.empty() ? p.overlay.texts.back().text
+                                                                : variants[k].label + "   " + p.overlay.texts.back().text;
+      }
+    }
+    render::Image img = renderer.render(frame, widgets);
+    if (movie) movie->add(img);
+    if (rec.frames) {
+      char name[40];
+      std::snprintf(name, sizeof name, "/frames/frame_%05ld.png", frames);
+      pngs.write(out + name, std::move(img));
+    }
+    ++frames;
+    if (fr[0].last) break;
+  }
+  for (auto& s : sessions) s->stop();
+  pngs.flush();
+  if (!error.empty() || play_signal) {
+    movie.reset();  // an unfinished movie is not left behind
+    std::fprintf(stderr, "rbcx play: %s after %ld frames; results so far are in %s\n",
+                 error.empty() ? "interrupted" : ("stopped: " + error).c_str(), frames, out.c_str());
+    return error.empty() ? 128 + play_signal : 3;
+  }
+  if (movie) movie->finish();
+  std::printf("done: %ld frames%s%s%s\n", frames, rec.frames ? ", frames/" : "", rec.movie ? ", movie.mp4" : "",
+              rec.results ? ", results.h5" : "");
+  return 0;
+}
+
+int cmd_play(int argc, char** argv) {
+  std::string path, out, preset;
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    auto value = [&]() -> std::string {
+      if (a + 1 >= argc) throw UsageError{"play", arg + " needs a value"};
+      return argv[++a];
+    };
+    if (arg == "--help" || arg == "-h") {
+      std::fputs(play_usage, stdout);
+      return 0;
+    } else if (arg == "--list") {
+      return list_recordings();
+    } else if (arg == "--out") {
+      out = value();
+    } else if (arg == "--preset") {
+      preset = value();
+    } else if (!arg.empty() && arg[0] == '-') {
+      throw UsageError{"play", "unknown option '" + arg + "'"};
+    } else if (path.empty()) {
+      path = arg;
+    } else {
+      throw UsageError{"play", "plays one recording; got a second one, '" + arg + "'"};
+    }
+  }
+  if (path.empty()) throw UsageError{"play", "needs a recording (rbcx play --list shows them)"};
+  try {
+    return play(path, out, preset);
+  } catch (const ui::RecordingError& e) {
+    std::fprintf(stderr, "rbcx play: %s\n", e.what());
+    return 1;
+  } catch (const scene::SceneError& e) {
+    std::fprintf(stderr, "rbcx play: %s\n", e.what());
+    return 1;
+  }
+}
+
+// `rbcx` alone: the default recording at its quick preset into ./rbcx-out/.
+int cmd_default() {
+  const std::string rec = (recordings_dir() / "default.toml").string();
+  std::printf("rbcx: playing %s (quick preset) into rbcx-out/ -- `rbcx --help` lists the commands\n", rec.c_str());
+  try {
+    return play(rec, "rbcx-out", "quick");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rbcx: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace rbcx::app

@@ -1,0 +1,281 @@
+#include "ui/session.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "sim/cost.hpp"
+#include "sim/slice.hpp"
+
+namespace rbcx::ui {
+
+namespace {
+std::string number_text(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  std::string s = b;
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+  return s;
+}
+}  // namespace
+
+Session::Session(std::string scene_path, std::vector<std::string> overrides, SessionOptions o)
+    : path_(std::move(scene_path)), opt_(std::move(o)), frames_(opt_.lossless) {
+  for (const std::string& kv : overrides) {
+    const auto eq = kv.find('=');
+    set_override(kv.substr(0, eq), eq == std::string::npos ? "" : kv.substr(eq + 1));
+  }
+  // Everything is parsed and checked here, on the caller's thread, before any simulation.
+  initial_ = scene_ = scene::load(path_, override_list());
+  disabled_ = scene_.disable;
+  t_end_ = opt_.t_end > 0 ? opt_.t_end : scene_.t_end;
+  std::stable_sort(opt_.timeline.begin(), opt_.timeline.end(),
+                   [](const Command& a, const Command& b) { return a.at_t < b.at_t; });
+}
+
+Session::~Session() { stop(); }
+
+std::vector<std::string> Session::override_list() const {
+  std::vector<std::string> v;
+  for (const auto& [k, val] : overrides_) v.push_back(k + "=" + val);
+  return v;
+}
+
+void Session::set_override(const std::string& key, const std::string& value) {
+  for (auto& kv : overrides_)
+    if (kv.first == key) {
+      kv.second = value;
+      return;
+    }
+  overrides_.emplace_back(key, value);
+}
+
+void Session::start() {
+  sim::RunSetup setup = scene::run_setup(scene_);
+  setup.threads = opt_.threads;
+  sim_ = std::make_unique<sim::Simulation>(setup);
+  thread_ = std::thread([this] { loop(); });
+}
+
+void Session::post(const Command& c) {
+  {
+    std::lock_guard<std::mutex> g(q_mutex_);
+    queue_.push_back(c);
+  }
+  q_cv_.notify_all();
+}
+
+void Session::stop() {
+  stop_ = true;
+  q_cv_.notify_all();
+  frames_.close();
+  if (thread_.joinable()) thread_.join();
+}
+
+// A restart: a fresh cell and fluid from the current scene. The clock keeps running unless
+// `reset_clock` (the panel's reset button).
+void Session::restart(const std::string& why, bool reset_clock) {
+  if (opt_.hooks.end) opt_.hooks.end(*sim_);
+  t_offset_ = reset_clock ? 0.0 : t_offset_ + sim_->t_star();
+  if (reset_clock) t_hist_.clear(), d_hist_.clear(), theta_hist_.clear(), marker_hist_.clear();
+  sim::RunSetup setup = scene::run_setup(scene_);
+  setup.threads = opt_.threads;
+  sim_ = std::make_unique<sim::Simulation>(setup);
+  if (opt_.hooks.begin) opt_.hooks.begin(scene_, *sim_);
+  if (opt_.hooks.sample) opt_.hooks.sample(*sim_, scene_.snapshot_every > 0);
+  notice_ = why;
+  restarted_ = true;
+}
+
+void Session::apply(const Command& c) {
+  using K = Command::Kind;
+  if (c.kind == K::pause) {
+    paused_ = true;
+    return;
+  }
+  if (c.kind == K::resume) {
+    paused_ = false;
+    return;
+  }
+  if (c.kind == K::stop) {
+    stop_ = true;
+    return;
+  }
+  if (c.kind == K::reset) {
+    restart("cell reset to t* = 0", true);
+    return;
+  }
+  const auto saved = overrides_;
+  const auto saved_disabled = disabled_;
+  bool needs_restart = false;
+  std::string what;
+  switch (c.kind) {
+    case K::set_G: set_override("flow.G", number_text(c.value)), what = "G"; break;
+    case K::set_Re: set_override("flow.Re", c.on ? "\"auto\"" : number_text(c.value)), what = "Re"; break;
+    case K::set_bending: set_override("cell.bending", number_text(c.value)), what = "bending"; break;
+    case K::set_effect: {
+      disabled_.erase(std::remove(disabled_.begin(), disabled_.end(), c.text), disabled_.end());
+      if (!c.on) disabled_.push_back(c.text);
+      std::string list = "[";
+      for (const std::string& d : disabled_) list += (list.size() > 1 ? ", \"" : "\"") + d + "\"";
+      set_override("effects.disable", list + "]");
+      what = "effect " + c.text;
+      break;
+    }
+    case K::set_theta0: set_override("cell.theta0_deg", number_text(c.value)), needs_restart = true, what = "theta0"; break;
+    case K::set_mesh_level:
+      set_override("cell.mesh_level", std::to_string(static_cast<int>(c.value))), needs_restart = true;
+      what = "mesh level " + std::to_string(static_cast<int>(c.value));
+      break;
+    case K::set_kernel: set_override("domain.kernel", "\"" + c.text + "\""), needs_restart = true, what = "kernel " + c.text; break;
+    default: return;
+  }
+  try {
+    scene::Scene next = scene::load(path_, override_list());
+    sim::RunSetup setup = scene::run_setup(next);
+    setup.threads = opt_.threads;
+    scene_ = next;
+    if (needs_restart) {
+      restart("cell restarted: " + what, false);
+      return;
+    }
+    sim_->retune(setup);
+    notice_ = what + " changed live at t* = " + number_text(t_offset_ + sim_->t_star()).substr(0, 6);
+  } catch (const std::exception& e) {
+    // A change the scene or the solver refuses leaves everything as it was, and says why.
+    overrides_ = saved;
+    disabled_ = saved_disabled;
+    scene_ = scene::load(path_, override_list());
+    notice_ = "refused: " + std::string(e.what());
+  }
+}
+
+Frame Session::make_frame(long index) {
+  Frame f;
+  f.index = index;
+  f.t_star = t_offset_ + sim_->t_star();
+  f.t_end = t_end_;
+  f.steps = sim_->steps();
+  const sim::Diagnostics d = sim_->diagnostics();
+  const sim::LatticeUnits& u = sim_->units();
+  const double c = 0.5 * (u.n - 1), R = scene_.resolution;
+  view::Snapshot& s = f.snapshot;
+  s.t_star = f.t_star;
+  s.G = scene_.G;
+  s.C = scene_.C;
+  s.D_xy = d.section.D_xy;
+  s.theta_deg = d.section.theta_deg;
+  s.positions = (sim_->positions().array() - c) / R;
+  s.reference = sim_->cell().mesh.nodes / R;
+  s.triangles = sim_->cell().mesh.triangles;
+  s.marker = sim::has(scene_.effects, sim::Effect::marker) ? sim_->cell().marker : -1;
+  s.box = scene_.box;
+  if (sim::has(scene_.effects, sim::Effect::flow_field)) {
+    // Lattice velocities to units of gammadot R, as in the results file.
+    sim::VelocitySlice v = sim::centre_slice(sim_->lattice());
+    for (double& x : v.u) x /= u.gammadot * R;
+    s.flow.nx = v.nx;
+    s.flow.ny = v.ny;
+    s.flow.h = 1.0 / R;
+    s.flow.x0 = s.flow.y0 = -c / R;
+    s.flow.u = std::move(v.u);
+  }
+  f.volume_rel = d.volume_rel;
+  f.area_rel = d.area_rel;
+  t_hist_.push_back(static_cast<float>(f.t_star));
+  d_hist_.push_back(static_cast<float>(d.section.D_xy));
+  theta_hist_.push_back(static_cast<float>(d.section.theta_deg));
+  marker_hist_.push_back(static_cast<float>(d.marker_angle_deg));
+  f.t_history = t_hist_;
+  f.d_history = d_hist_;
+  f.theta_history = theta_hist_;
+  const std::vector<double> t(t_hist_.begin(), t_hist_.end()), th(theta_hist_.begin(), theta_hist_.end()),
+      mk(marker_hist_.begin(), marker_hist_.end());
+  f.regime = sim::classify(t, th, mk);
+  f.scene = scene_;
+  const double cells = std::pow(static_cast<double>(u.n), 3);
+  f.model_seconds_per_step = sim::estimate_seconds_per_step(cells, sim_->cell().mesh.size());
+  f.model_seconds_per_tstar = f.model_seconds_per_step * u.steps_per_tstar;
+  f.notice = notice_;
+  return f;
+}
+
+void Session::loop() {
+  using clock = std::chrono::steady_clock;
+  const double eps = 1e-9;
+  std::size_t next_timeline = 0;
+  long frame = 0;
+  double next_frame = 0;
+  long next_output = 1, next_snapshot = 1;
+  // Outputs on the current cell's own clock (its results file starts at its t* = 0), at the same
+  // cadence as `rbcx run`.
+  auto due_outputs = [&] {
+    const double t = sim_->t_star();
+    if (t < next_output * scene_.output_every - eps) return;
+    const bool snap = scene_.snapshot_every > 0 && t >= next_snapshot * scene_.snapshot_every - eps;
+    if (opt_.hooks.sample) opt_.hooks.sample(*sim_, snap);
+    next_snapshot += snap;
+    ++next_output;
+  };
+  auto apply_counting = [&](const Command& c) {
+    restarted_ = false;
+    apply(c);
+    if (restarted_) next_output = next_snapshot = 1;
+  };
+  try {
+    if (opt_.hooks.begin) opt_.hooks.begin(scene_, *sim_);
+    if (opt_.hooks.sample) opt_.hooks.sample(*sim_, scene_.snapshot_every > 0);
+    auto last_wall = clock::now();
+    long last_steps = 0;
+    for (;;) {
+      const double T = t_offset_ + sim_->t_star();
+      // Timeline commands at their t*, then whatever the UI queued.
+      while (next_timeline < opt_.timeline.size() && opt_.timeline[next_timeline].at_t <= T + eps)
+        apply_counting(opt_.timeline[next_timeline++]);
+      {
+        std::unique_lock<std::mutex> l(q_mutex_);
+        if (paused_ && queue_.empty() && !stop_) q_cv_.wait(l, [&] { return stop_ || !queue_.empty(); });
+        std::vector<Command> q;
+        q.swap(queue_);
+        l.unlock();
+        for (const Command& c : q) apply_counting(c);
+      }
+      if (stop_) break;
+      if (paused_) continue;
+      const double now = t_offset_ + sim_->t_star();
+      if (now >= next_frame - eps) {
+        Frame f = make_frame(frame++);
+        const auto w = clock::now();
+        const double dt = std::chrono::duration<double>(w - last_wall).count();
+        f.measured_steps_per_second = dt > 0 ? (sim_->steps() - last_steps) / dt : 0;
+        last_wall = w;
+        last_steps = sim_->steps();
+        f.last = now >= t_end_ - eps;
+        if (!frames_.publish(std::move(f))) break;
+        next_frame = std::floor(now / opt_.frame_every + eps) * opt_.frame_every + opt_.frame_every;
+        if (now >= t_end_ - eps) break;
+      }
+      if (now >= t_end_ - eps) {
+        Frame f = make_frame(frame++);
+        f.last = true;
+        frames_.publish(std::move(f));
+        break;
+      }
+      sim_->step();
+      if (opt_.hooks.after_step) opt_.hooks.after_step(*sim_);
+      if (!sim_->positions().allFinite())
+        throw std::runtime_error("a membrane node position became non-finite at step " + std::to_string(sim_->steps()) +
+                                 " (numerical instability); lower flow.Re or use flow.Re = \"auto\"");
+      due_outputs();
+    }
+  } catch (const std::exception& e) {
+    Frame f;
+    f.error = e.what();
+    f.last = true;
+    frames_.publish(std::move(f));
+  }
+  if (opt_.hooks.end && sim_) opt_.hooks.end(*sim_);
+  frames_.close();
+}
+
+}  // namespace rbcx::ui

@@ -1,0 +1,112 @@
+#pragma once
+// A session: one cell simulated on its own solver thread, driven by a scene (file + overrides)
+// and changed by commands. The solver thread owns the Simulation; at every frame time it
+// publishes a Frame (a plain copy of what drawing and the panel need) through a Channel, and the
+// renderer never touches solver state. Commands (from a UI, or a recording's timeline) are queued
+// and applied between steps; timeline commands carry their t* and are applied by the solver
+// itself at the first step boundary at or after it, so a recording is deterministic.
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "scene/scene.hpp"
+#include "sim/regime.hpp"
+#include "sim/simulation.hpp"
+#include "ui/channel.hpp"
+#include "view/snapshot.hpp"
+
+namespace rbcx::ui {
+
+// A change to the running cell. Live: G, Re (auto when `re_auto`), bending, an effect on/off.
+// Restarting the cell: theta0, mesh level, kernel. Control: pause, resume, reset, stop.
+struct Command {
+  enum class Kind { set_G, set_Re, set_bending, set_effect, set_theta0, set_mesh_level, set_kernel, pause, resume, reset, stop };
+  Kind kind;
+  double value = 0;
+  std::string text;  // effect name or kernel
+  bool on = true;    // set_effect; set_Re: true = "auto"
+  double at_t = -1;  // t* to apply at (timeline); < 0: as soon as possible
+};
+
+// What one frame shows, published by the solver thread.
+struct Frame {
+  long index = 0;
+  double t_star = 0, t_end = 0;
+  long steps = 0;
+  view::Snapshot snapshot;
+  double volume_rel = 1, area_rel = 1;
+  std::vector<float> t_history, d_history, theta_history;
+  sim::Regime regime;
+  scene::Scene scene;             // the resolved scene now in force
+  double model_seconds_per_step = 0, model_seconds_per_tstar = 0;
+  double measured_steps_per_second = 0;
+  std::string notice;             // e.g. "cell restarted: mesh level 3"
+  std::string error;              // set when the run stopped on an error
+  bool last = false;
+};
+
+// Per-output hook, called on the solver thread (the app writes the results file from it).
+struct OutputHooks {
+  std::function<void(const scene::Scene&, const sim::Simulation&)> begin;  // also after a restart
+  std::function<void(const sim::Simulation&, bool snapshot)> sample;
+  std::function<void(const sim::Simulation&)> end;
+  std::function<void(const sim::Simulation&)> after_step;  // optional, every step (tests)
+};
+
+struct SessionOptions {
+  double frame_every = 0.1;  // t* between frames
+  double t_end = 0;          // 0: the scene's run.t_end
+  bool lossless = true;
+  int threads = 0;           // OpenMP threads of the lattice (0: all)
+  std::vector<Command> timeline;
+  OutputHooks hooks;
+};
+
+class Session {
+ public:
+  Session(std::string scene_path, std::vector<std::string> overrides, SessionOptions o);
+  ~Session();  // stops and joins the solver thread
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+
+  void start();
+  void post(const Command& c);  // thread-safe; applied between steps
+  // The next frame (waits); false when the run has ended and every frame was taken.
+  bool next(Frame& f) { return frames_.take(f); }
+  void stop();
+  long dropped_frames() const { return frames_.dropped(); }
+  const scene::Scene& initial_scene() const { return initial_; }
+
+ private:
+  void loop();
+  void apply(const Command& c);
+  void restart(const std::string& why, bool reset_clock);
+  Frame make_frame(long index);
+
+  std::vector<std::string> override_list() const;
+  void set_override(const std::string& key, const std::string& value);
+
+  std::string path_;
+  std::vector<std::pair<std::string, std::string>> overrides_;  // key, value; later ones win
+  SessionOptions opt_;
+  scene::Scene initial_, scene_;
+  std::unique_ptr<sim::Simulation> sim_;
+  double t_offset_ = 0;  // t* of the current cell's start (restarts keep the clock running)
+  double t_end_ = 0;
+  std::vector<std::string> disabled_;  // effects the user turned off
+  std::vector<float> t_hist_, d_hist_, theta_hist_, marker_hist_;
+  std::string notice_;
+  bool paused_ = false, restarted_ = false;
+  std::mutex q_mutex_;
+  std::condition_variable q_cv_;
+  std::vector<Command> queue_;
+  std::atomic<bool> stop_{false};
+  Channel<Frame> frames_;
+  std::thread thread_;
+};
+
+}  // namespace rbcx::ui
