@@ -59,6 +59,13 @@ set(RBCX_TEST_LIBS rbcx_render rbcx_membrane)
 rbcx_test(test_render_fast fast
   render/test_render.cpp)
 
+set(RBCX_TEST_LIBS rbcx_ui)
+rbcx_test(test_ui_fast fast
+  ui/test_channel.cpp
+  ui/test_session.cpp
+  ui/test_recording.cpp)
+target_compile_definitions(test_ui_fast PRIVATE RBCX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 set(RBCX_TEST_LIBS "")
 rbcx_test(test_cli_fast fast
   app/test_cli.cpp

@@ -83,7 +83,7 @@ void Session::restart(const std::string& why, bool reset_clock) {
   sim_ = std::make_unique<sim::Simulation>(setup);
   if (opt_.hooks.begin) opt_.hooks.begin(scene_, *sim_);
   if (opt_.hooks.sample) opt_.hooks.sample(*sim_, scene_.snapshot_every > 0);
-  notice_ = why;
+  note(why);
   restarted_ = true;
 }
 
@@ -140,13 +140,15 @@ void Session::apply(const Command& c) {
       return;
     }
     sim_->retune(setup);
-    notice_ = what + " changed live at t* = " + number_text(t_offset_ + sim_->t_star()).substr(0, 6);
+    char b[96];
+    std::snprintf(b, sizeof b, " changed live at t* = %.4g", t_offset_ + sim_->t_star());
+    note(what + b);
   } catch (const std::exception& e) {
     // A change the scene or the solver refuses leaves everything as it was, and says why.
     overrides_ = saved;
     disabled_ = saved_disabled;
     scene_ = scene::load(path_, override_list());
-    notice_ = "refused: " + std::string(e.what());
+    note("refused: " + std::string(e.what()));
   }
 }
 
@@ -197,6 +199,7 @@ Frame Session::make_frame(long index) {
   f.model_seconds_per_step = sim::estimate_seconds_per_step(cells, sim_->cell().mesh.size());
   f.model_seconds_per_tstar = f.model_seconds_per_step * u.steps_per_tstar;
   f.notice = notice_;
+  f.events.swap(events_);
   return f;
 }
 

@@ -44,7 +44,8 @@ struct Frame {
   scene::Scene scene;             // the resolved scene now in force
   double model_seconds_per_step = 0, model_seconds_per_tstar = 0;
   double measured_steps_per_second = 0;
-  std::string notice;             // e.g. "cell restarted: mesh level 3"
+  std::string notice;             // the latest, e.g. "cell restarted: mesh level 3" (stays shown)
+  std::vector<std::string> events;  // every notice since the previous frame
   std::string error;              // set when the run stopped on an error
   bool last = false;
 };
@@ -100,6 +101,11 @@ class Session {
   std::vector<std::string> disabled_;  // effects the user turned off
   std::vector<float> t_hist_, d_hist_, theta_hist_, marker_hist_;
   std::string notice_;
+  std::vector<std::string> events_;
+  void note(const std::string& n) {
+    notice_ = n;
+    events_.push_back(n);
+  }
   bool paused_ = false, restarted_ = false;
   std::mutex q_mutex_;
   std::condition_variable q_cv_;

@@ -1,0 +1,132 @@
+// The solver thread: frames at their t*, commands applied between steps, live changes that take
+// effect at exactly their step, refused changes that leave the run as it was.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include <unistd.h>
+
+#include "tiny_scene.hpp"
+#include "ui/session.hpp"
+
+using namespace rbcx;
+namespace fs = std::filesystem;
+
+namespace {
+fs::path temp(const char* name) { return fs::temp_directory_path() / (std::string(name) + std::to_string(getpid())); }
+}  // namespace
+
+TEST(Session, PublishesEveryFrameInRecordingMode) {
+  const std::string scene = fixtures::write_tiny_scene(temp("rbcx_session_frames"));
+  ui::SessionOptions o;
+  o.frame_every = 0.1;
+  o.t_end = 0.5;
+  ui::Session s(scene, {}, o);
+  s.start();
+  std::vector<ui::Frame> frames;
+  ui::Frame f;
+  while (s.next(f)) {
+    ASSERT_TRUE(f.error.empty()) << f.error;
+    frames.push_back(f);
+  }
+  ASSERT_EQ(frames.size(), 6u);  // t* = 0, 0.1, ..., 0.5
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    EXPECT_EQ(frames[k].index, static_cast<long>(k));
+    EXPECT_GE(frames[k].t_star, 0.1 * k - 1e-9);
+    EXPECT_LT(frames[k].t_star, 0.1 * k + 0.01);
+    EXPECT_EQ(frames[k].snapshot.positions.cols(), 162);
+    EXPECT_FALSE(frames[k].snapshot.flow.empty());
+  }
+  EXPECT_TRUE(frames.back().last);
+  EXPECT_EQ(s.dropped_frames(), 0);
+}
+
+// A timeline `G` at t* = 1: with Re = "auto" below its ceiling the shear rate follows G, so the
+// wall speed doubles, from the first step that starts at t* >= 1 and not one step earlier.
+TEST(Session, TimelineGChangesTheWallSpeedFromExactlyThatStep) {
+  const std::string scene = fixtures::write_tiny_scene(temp("rbcx_session_G"));
+  ui::SessionOptions o;
+  o.frame_every = 0.5;
+  o.t_end = 1.2;
+  o.timeline.push_back({ui::Command::Kind::set_G, 0.002, "", true, 1.0});
+  std::vector<std::pair<double, double>> steps;  // (t* at the start of the step, wall speed)
+  double t_before = 0;
+  o.hooks.after_step = [&](const sim::Simulation& sim) {
+    steps.emplace_back(t_before, sim.lattice().wall_speed());
+    t_before = sim.t_star();
+  };
+  ui::Session s(scene, {}, o);
+  s.start();
+  ui::Frame f;
+  std::string notice;
+  while (s.next(f)) {
+    ASSERT_TRUE(f.error.empty()) << f.error;
+    if (!f.notice.empty()) notice = f.notice;
+  }
+  ASSERT_GT(steps.size(), 100u);
+  const double u0 = steps.front().second;
+  std::size_t changed_at = steps.size();
+  for (std::size_t k = 0; k < steps.size(); ++k)
+    if (steps[k].second != u0) {
+      changed_at = k;
+      break;
+    }
+  ASSERT_LT(changed_at, steps.size());
+  EXPECT_GE(steps[changed_at].first, 1.0 - 1e-9);
+  EXPECT_LT(steps[changed_at - 1].first, 1.0 - 1e-9);
+  EXPECT_NEAR(steps[changed_at].second / u0, 2.0, 1e-12);
+  for (std::size_t k = changed_at; k < steps.size(); ++k) EXPECT_EQ(steps[k].second, steps[changed_at].second);
+  EXPECT_THAT(notice, ::testing::HasSubstr("G changed live"));
+}
+
+// Commands from another thread while the solver runs (TSan watches this one); a change the
+// solver cannot take is refused with the reason and the run goes on as it was.
+TEST(Session, QueuedCommandsApplyBetweenStepsAndBadOnesAreRefused) {
+  const std::string scene = fixtures::write_tiny_scene(temp("rbcx_session_cmd"));
+  ui::SessionOptions o;
+  o.frame_every = 0.05;
+  o.t_end = 0.4;
+  ui::Session s(scene, {}, o);
+  s.start();
+  ui::Frame f;
+  ASSERT_TRUE(s.next(f));
+  const double Re0 = f.scene.Re;
+  s.post({ui::Command::Kind::set_Re, 1000.0, "", false, -1});  // wall Mach far above the limit
+  s.post({ui::Command::Kind::pause, 0, "", true, -1});
+  s.post({ui::Command::Kind::resume, 0, "", true, -1});
+  s.post({ui::Command::Kind::set_effect, 0, "marker", false, -1});
+  std::string refused;
+  bool marker_off = false;
+  while (s.next(f)) {
+    ASSERT_TRUE(f.error.empty()) << f.error;
+    for (const std::string& e : f.events)
+      if (e.rfind("refused", 0) == 0) refused = e;
+    EXPECT_DOUBLE_EQ(f.scene.Re, Re0);
+    marker_off = marker_off || f.snapshot.marker < 0;
+  }
+  EXPECT_THAT(refused, ::testing::HasSubstr("Mach"));
+  EXPECT_TRUE(marker_off);
+}
+
+// theta0 restarts the cell (the clock runs on) and says so.
+TEST(Session, Theta0RestartsTheCell) {
+  const std::string scene = fixtures::write_tiny_scene(temp("rbcx_session_restart"));
+  ui::SessionOptions o;
+  o.frame_every = 0.1;
+  o.t_end = 0.3;
+  o.timeline.push_back({ui::Command::Kind::set_theta0, 30.0, "", true, 0.15});
+  int begins = 0;
+  o.hooks.begin = [&](const scene::Scene&, const sim::Simulation&) { ++begins; };
+  ui::Session s(scene, {}, o);
+  s.start();
+  ui::Frame f;
+  std::vector<ui::Frame> fs_;
+  while (s.next(f)) fs_.push_back(f);
+  ASSERT_EQ(fs_.size(), 4u);
+  EXPECT_EQ(begins, 2);
+  EXPECT_THAT(fs_.back().notice, ::testing::HasSubstr("cell restarted: theta0"));
+  EXPECT_DOUBLE_EQ(fs_.back().scene.theta0_deg, 30.0);
+  EXPECT_GE(fs_.back().t_star, 0.3 - 1e-9);
+}
