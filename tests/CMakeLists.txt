@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # rbcx_test(name LABEL files...): one executable per test file group, its tests labelled so
-# `ctest -L fast` / `-L validation` select them.
+# `ctest -L fast` / `-L validation` / `-L threads` (the threaded ones, also run under TSan) select them.
 function(rbcx_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main GTest::gmock ${RBCX_TEST_LIBS})
@@ -60,15 +60,16 @@ rbcx_test(test_render_fast fast
   render/test_render.cpp)
 
 set(RBCX_TEST_LIBS rbcx_ui)
-rbcx_test(test_ui_fast fast
+rbcx_test(test_ui_threads threads
   ui/test_channel.cpp
   ui/test_session.cpp
   ui/test_recording.cpp)
-target_compile_definitions(test_ui_fast PRIVATE RBCX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(test_ui_threads PRIVATE RBCX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 set(RBCX_TEST_LIBS "")
 rbcx_test(test_cli_fast fast
   app/test_cli.cpp
-  app/test_cli_render.cpp)
+  app/test_cli_render.cpp
+  app/test_cli_play.cpp)
 target_compile_definitions(test_cli_fast PRIVATE RBCX_BINARY="$<TARGET_FILE:rbcx>" RBCX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli_fast rbcx)

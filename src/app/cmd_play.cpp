@@ -100,7 +100,6 @@ int play(const std::string& path, std::string out, const std::string& preset) {
     if (c.mesh_level) cell_changes.push_back({K::set_mesh_level, static_cast<double>(*c.mesh_level), "", true, c.t});
   }
 
-  fs::create_directories(out);
   std::vector<std::unique_ptr<ui::Session>> sessions;
   std::vector<std::vector<std::unique_ptr<RunOutput>>> outputs(static_cast<std::size_t>(n));
   for (int k = 0; k < n; ++k) {
@@ -130,6 +129,8 @@ int play(const std::string& path, std::string out, const std::string& preset) {
     }
     sessions.push_back(std::make_unique<ui::Session>(rec.scene_path, ov, so));
   }
+  // Every scene parsed: only now is anything written.
+  fs::create_directories(out);
   for (const std::string& w : sessions.front()->initial_scene().warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
 
   const double t_end = rec.t_end > 0 ? rec.t_end : sessions.front()->initial_scene().t_end;
