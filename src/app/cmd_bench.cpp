@@ -1,5 +1,10 @@
 // `rbcx bench ...`: speed measurements that report a ratio to a physical limit.
+#include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
@@ -11,6 +16,12 @@
 #include "bench/render_bench.hpp"
 #include "bench/step_bench.hpp"
 #include "bench/stream.hpp"
+#include "render/movie.hpp"
+#include "render/png.hpp"
+#include "render/renderer.hpp"
+#include "ui/panel.hpp"
+#include "ui/session.hpp"
+#include "view/views.hpp"
 
 namespace rbcx::app {
 
@@ -249,20 +260,112 @@ int bench_render_cmd(int argc, char** argv) {
   return 0;
 }
 
+const char* play_usage =
+    "usage: rbcx bench play [--scene FILE] [--t-end T] [--every T] [--set k=v]...\n"
+    "What rendering while recording costs the solver: the same session (default: the validation\n"
+    "scene at its default level 4, a frame every 0.1 t*) run twice on its solver thread, once with\n"
+    "frames taken and discarded and once rendered at 1280x720 with the panel, PNG-encoded (on the\n"
+    "writer thread) and piped to ffmpeg; reports solver steps/s of both and their ratio.\n";
+
+// Solver seconds of one session; `render` draws, encodes and pipes every frame.
+double play_once(const std::string& scene, const std::vector<std::string>& sets, double t_end, double every, bool render,
+                 long& steps) {
+  ui::SessionOptions o;
+  o.frame_every = every;
+  o.t_end = t_end;
+  ui::Session s(scene, sets, o);
+  std::unique_ptr<render::Renderer> r;
+  std::unique_ptr<render::AsyncPngWriter> png;
+  std::unique_ptr<render::MovieWriter> movie;
+  const std::string dir = (std::filesystem::temp_directory_path() / "rbcx_bench_play").string();
+  const auto t0 = std::chrono::steady_clock::now();
+  s.start();
+  if (render) {
+    // As `rbcx play` does: the rendering thread yields to the solver (this is the second run:
+    // the first, without rendering, ran at normal priority).
+    yield_to_solver();
+    std::filesystem::create_directories(dir);
+    r = std::make_unique<render::Renderer>();
+    png = std::make_unique<render::AsyncPngWriter>();
+    movie = std::make_unique<render::MovieWriter>(dir + "/movie.mp4", 1280, 720, 10.0);
+  }
+  ui::Frame f;
+  long k = 0;
+  while (s.next(f)) {
+    if (!f.error.empty()) throw std::runtime_error(f.error);
+    steps = f.steps;
+    if (!render) continue;
+    view::ViewOptions vo;
+    vo.width = 1280 - 362;
+    vo.height = 720;
+    view::Frame fr = view::view_3d(f.snapshot, vo);
+    fr.width = 1280;
+    ui::PanelView pv;
+    render::Image img = r->render(fr, [&] { ui::draw_panel(f, pv, 1280, 720); });
+    movie->add(img);
+    png->write(dir + "/frame_" + std::to_string(k++) + ".png", std::move(img));
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (render) {
+    png->flush();
+    movie->finish();
+    std::filesystem::remove_all(dir);
+  }
+  return seconds;
+}
+
+int bench_play_cmd(int argc, char** argv) {
+  std::string scene = std::string(RBCX_SOURCE_DIR) + "/assets/scenes/validation_G0.2.toml";
+  std::vector<std::string> sets;
+  double t_end = 0.3, every = 0.1;
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    auto value = [&]() -> std::string {
+      if (a + 1 >= argc) throw UsageError{"bench", arg + " needs a value"};
+      return argv[++a];
+    };
+    if (arg == "--help" || arg == "-h") {
+      std::fputs(play_usage, stdout);
+      return 0;
+    } else if (arg == "--scene") {
+      scene = value();
+    } else if (arg == "--set") {
+      sets.push_back(value());
+    } else if (arg == "--t-end") {
+      t_end = seconds_arg(value());
+    } else if (arg == "--every") {
+      every = seconds_arg(value());
+    } else {
+      throw UsageError{"bench", "unknown option '" + arg + "' for `bench play`"};
+    }
+  }
+  long steps_bare = 0, steps_render = 0;
+  const double bare = play_once(scene, sets, t_end, every, false, steps_bare);
+  const double drawn = play_once(scene, sets, t_end, every, true, steps_render);
+  const double frames = std::floor(t_end / every + 1e-9) + 1;
+  std::printf("session to t* = %g, a frame every %g t* (%.0f frames), %ld steps\n", t_end, every, frames, steps_bare);
+  std::printf("  frames discarded:          %8.2f s  %8.1f steps/s\n", bare, steps_bare / bare);
+  std::printf("  rendered + PNG + movie:    %8.2f s  %8.1f steps/s\n", drawn, steps_render / drawn);
+  std::printf("  solver speed kept:         %7.1f%%  (goal >= 90%%)\n", 100.0 * (steps_render / drawn) / (steps_bare / bare));
+  return 0;
+}
+
 }  // namespace
 
 int cmd_bench(int argc, char** argv) {
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     std::fputs("usage: rbcx bench <what> [options]\n  lattice   the D3Q19 step against the memory roofline\n"
                "  step      one coupled step split into its parts, per mesh level\n"
-               "  render    frames per second of the renderer and PNG encoding time\n",
+               "  render    frames per second of the renderer and PNG encoding time\n"
+               "  play      what rendering while recording costs the solver\n",
                argc < 2 ? stderr : stdout);
     return argc < 2 ? 2 : 0;
   }
   if (!std::strcmp(argv[1], "lattice")) return bench_lattice_cmd(argc - 1, argv + 1);
   if (!std::strcmp(argv[1], "step")) return bench_step_cmd(argc - 1, argv + 1);
   if (!std::strcmp(argv[1], "render")) return bench_render_cmd(argc - 1, argv + 1);
-  throw UsageError{"bench", std::string("unknown benchmark '") + argv[1] + "'; available: lattice, step, render"};
+  if (!std::strcmp(argv[1], "play")) return bench_play_cmd(argc - 1, argv + 1);
+  throw UsageError{"bench", std::string("unknown benchmark '") + argv[1] + "'; available: lattice, step, render, play"};
 }
 
 }  // namespace rbcx::app

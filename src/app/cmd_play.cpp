@@ -1,5 +1,9 @@
 // `rbcx play RECORDING.toml [--out DIR] [--preset NAME]`, `rbcx play --list`, and `rbcx` with no
 // arguments: a recording played headless into frames, a movie and results files.
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -82,6 +86,10 @@ void apply_look(const ui::Change& c, Look& l) {
 
 }  // namespace
 
+void yield_to_solver() {
+  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
+}
+
 int play(const std::string& path, std::string out, const std::string& preset) {
   // Everything is parsed and checked before any simulation starts.
   const ui::Recording rec = ui::load_recording(path, preset);
@@ -139,6 +147,11 @@ int play(const std::string& path, std::string out, const std::string& preset) {
               n > 1 ? "s side by side" : "", t_end, rec.every, expected, rec.width, rec.height, out.c_str());
   std::fflush(stdout);
 
+  // The solver threads start first, at normal priority; then this (rendering) thread steps back,
+  // and what it starts after (llvmpipe's threads, the PNG writer, ffmpeg) inherits that, so on a
+  // busy machine frames yield to the solver rather than the other way round.
+  for (auto& s : sessions) s->start();
+  yield_to_solver();
   render::Renderer renderer;
   std::unique_ptr<render::MovieWriter> movie;
   if (rec.movie) movie = std::make_unique<render::MovieWriter>(out + "/movie.mp4", rec.width, rec.height,
@@ -147,7 +160,6 @@ int play(const std::string& path, std::string out, const std::string& preset) {
   render::AsyncPngWriter pngs(rec.png_small ? render::png_small : render::png_fast);
   std::signal(SIGINT, on_play_signal);
   std::signal(SIGTERM, on_play_signal);
-  for (auto& s : sessions) s->start();
 
   Look look;
   look.options.width = rec.width;

@@ -12,6 +12,9 @@ int cmd_render(int argc, char** argv);
 int cmd_play(int argc, char** argv);
 int cmd_default();  // `rbcx` with no arguments
 
+// Lowers the calling thread's scheduling priority (nice 10): rendering yields to the solver.
+void yield_to_solver();
+
 // Thrown for bad command-line input; main() prints it with the usage hint and exits 2.
 struct UsageError {
   const char* command;

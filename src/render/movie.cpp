@@ -22,7 +22,7 @@ MovieWriter::MovieWriter(const std::string& path, int w, int h, double fps)
   std::snprintf(rate, sizeof rate, "%.6g", fps);
   const std::string cmd = "ffmpeg -loglevel error -y -f rawvideo -pixel_format rgba -video_size " + std::to_string(w) +
                           "x" + std::to_string(h) + " -framerate " + rate +
-                          " -i - -c:v libx264 -preset medium -crf 20 -pix_fmt yuv420p -movflags +faststart " +
+                          " -i - -c:v libx264 -preset veryfast -crf 20 -pix_fmt yuv420p -movflags +faststart " +
                           quoted(partial_);
   std::signal(SIGPIPE, SIG_IGN);  // a dead ffmpeg must give an error, not kill us
   pipe_ = popen(cmd.c_str(), "w");
