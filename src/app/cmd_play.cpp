@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/results_view.hpp"
 #include "app/run_output.hpp"
 #include "render/movie.hpp"
 #include "render/png.hpp"
@@ -226,6 +227,32 @@ int play(const std::string& path, std::string out, const std::string& preset) {
   if (movie) movie->finish();
   std::printf("done: %ld frames%s%s%s\n", frames, rec.frames ? ", frames/" : "", rec.movie ? ", movie.mp4" : "",
               rec.results ? ", results.h5" : "");
+  // The figures, drawn from the results files just written (the first file of each variant).
+  if (!rec.figures.empty()) {
+    std::vector<std::unique_ptr<io::ResultsReader>> files;
+    std::vector<const io::ResultsReader*> all;
+    std::vector<std::string> labels;
+    for (int k = 0; k < n; ++k) {
+      files.push_back(std::make_unique<io::ResultsReader>(out + "/" + (k == 0 ? "results" : "results_" + std::to_string(k + 1)) + ".h5"));
+      all.push_back(files.back().get());
+      labels.push_back(variants[k].label);
+    }
+    for (const ui::Figure& fig : rec.figures) {
+      FigureSpec spec;
+      spec.view = fig.view;
+      spec.times = fig.times;
+      spec.options.width = rec.width;
+      spec.options.height = rec.height;
+      spec.options.colour = view::parse_node_scalar(fig.colour);
+      spec.options.flow = view::parse_flow(fig.flow);
+      spec.montage_3d = fig.montage_3d;
+      spec.labels = labels;
+      const std::vector<const io::ResultsReader*> runs = fig.all_runs ? all : std::vector<const io::ResultsReader*>{all.front()};
+      const std::string png = out + "/" + fig.name + ".png";
+      render::write_png(png, renderer.render(figure_frame(runs, spec)), render::png_small);
+      std::printf("wrote %s\n", png.c_str());
+    }
+  }
   return 0;
 }
 

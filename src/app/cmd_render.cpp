@@ -168,45 +168,22 @@ int cmd_render(int argc, char** argv) {
   if (!out.empty() && std::filesystem::is_directory(out)) throw UsageError{"render", "--out " + out + " is a folder; give a file name"};
 
   render::Renderer renderer(render::RendererOptions{msaa});
-  view::Frame frame;
-  if (view_name == "plot") {
-    view::PlotOptions po;
-    po.width = vo.width;
-    po.height = vo.height;
-    std::vector<view::Series> d, th;
-    for (std::size_t k = 0; k < runs.size(); ++k) {
-      char label[96];
-      std::snprintf(label, sizeof label, "G = %.4g", runs[k]->attribute("G"));
-      load_series(*runs[k], runs.size() > 1 ? label : "", view::series_colour(static_cast<int>(k)), d, th);
-    }
-    for (const std::string& c : references) load_reference_csv(c, d, th);
-    frame = view::view_plot(d, th, po);
-  } else if (view_name == "montage") {
-    std::vector<std::size_t> ks;
-    if (times.empty()) {
-      const std::size_t n = r.snapshot_times().size();
-      if (n == 0) throw std::runtime_error(files.front() + ": no snapshots to show");
-      for (int k = 0; k < 4; ++k) ks.push_back(static_cast<std::size_t>(std::lround(k * (n - 1) / 3.0)));
-    } else {
-      for (double t : times) ks.push_back(r.snapshot_at(t));
-    }
-    std::vector<view::Snapshot> shots;
-    for (std::size_t k : ks) shots.push_back(load_snapshot(r, k));
-    frame = view::view_montage(shots, vo, montage_3d);
-  }
-
   auto frame_of = [&](std::size_t k) {
     const view::Snapshot s = load_snapshot(r, k);
     return view_name == "profile" ? view::view_profile(s, vo) : view::view_3d(s, vo);
   };
-
   if (!out.empty()) {
-    if (view_name == "3d" || view_name == "profile") {
-      if (times.size() > 1) throw UsageError{"render", "--t takes one time for --view " + view_name};
-      const std::size_t k = times.empty() ? (r.snapshot_times().empty() ? r.snapshot_at(0) : r.snapshot_times().size() - 1)
-                                          : r.snapshot_at(times.front());
-      frame = frame_of(k);
-    }
+    if ((view_name == "3d" || view_name == "profile") && times.size() > 1)
+      throw UsageError{"render", "--t takes one time for --view " + view_name};
+    FigureSpec spec;
+    spec.view = view_name;
+    spec.times = times;
+    spec.options = vo;
+    spec.montage_3d = montage_3d;
+    spec.references = references;
+    std::vector<const io::ResultsReader*> rs;
+    for (const auto& run : runs) rs.push_back(run.get());
+    const view::Frame frame = figure_frame(rs, spec);
     render::write_png(out, renderer.render(frame), render::png_small);
     std::printf("wrote %s (%dx%d)\n", out.c_str(), frame.width, frame.height);
   }

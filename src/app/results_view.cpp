@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <cstdio>
 #include <stdexcept>
 
 namespace rbcx::app {
@@ -97,6 +98,54 @@ void load_reference_csv(const std::string& path, std::vector<view::Series>& d_xy
     }
   }
   for (std::size_t c = 1; c < head.size(); ++c) (head[c] == "D_xy" ? d_xy : theta).push_back(cols[c - 1]);
+}
+
+namespace {
+std::size_t snapshot_index(const io::ResultsReader& r, const std::vector<double>& times) {
+  if (!times.empty()) return r.snapshot_at(times.front());
+  if (r.snapshot_times().empty()) throw std::runtime_error(r.path() + ": no snapshots to show");
+  return r.snapshot_times().size() - 1;
+}
+}  // namespace
+
+view::Frame figure_frame(const std::vector<const io::ResultsReader*>& runs, const FigureSpec& f) {
+  auto label = [&](std::size_t k) {
+    if (k < f.labels.size() && !f.labels[k].empty()) return f.labels[k];
+    char b[64];
+    std::snprintf(b, sizeof b, "G = %.4g", runs[k]->attribute("G"));
+    return std::string(runs.size() > 1 ? b : "");
+  };
+  const io::ResultsReader& r = *runs.front();
+  if (f.view == "plot") {
+    view::PlotOptions po;
+    po.width = f.options.width;
+    po.height = f.options.height;
+    std::vector<view::Series> d, th;
+    for (std::size_t k = 0; k < runs.size(); ++k) load_series(*runs[k], label(k), view::series_colour(static_cast<int>(k)), d, th);
+    for (const std::string& c : f.references) load_reference_csv(c, d, th);
+    return view::view_plot(d, th, po);
+  }
+  if (f.view == "montage") {
+    std::vector<view::Snapshot> shots;
+    if (runs.size() > 1) {
+      for (const io::ResultsReader* run : runs) shots.push_back(load_snapshot(*run, snapshot_index(*run, f.times)));
+    } else if (f.times.empty()) {
+      const std::size_t n = r.snapshot_times().size();
+      if (n == 0) throw std::runtime_error(r.path() + ": no snapshots to show");
+      for (int k = 0; k < 4; ++k) shots.push_back(load_snapshot(r, static_cast<std::size_t>(std::lround(k * (n - 1) / 3.0))));
+    } else {
+      for (double t : f.times) shots.push_back(load_snapshot(r, r.snapshot_at(t)));
+    }
+    view::Frame frame = view::view_montage(shots, f.options, f.montage_3d);
+    if (runs.size() > 1)
+      for (std::size_t k = 0; k < frame.panels.size(); ++k) {
+        std::string& title = frame.panels[k].overlay.texts.back().text;
+        title = label(k) + "   " + title;
+      }
+    return frame;
+  }
+  const view::Snapshot s = load_snapshot(r, snapshot_index(r, f.times));
+  return f.view == "profile" ? view::view_profile(s, f.options) : view::view_3d(s, f.options);
 }
 
 }  // namespace rbcx::app

@@ -21,4 +21,17 @@ void load_series(const io::ResultsReader& r, const std::string& label, view::Rgb
 // and what is allowed.
 void load_reference_csv(const std::string& path, std::vector<view::Series>& d_xy, std::vector<view::Series>& theta);
 
+// A figure from saved results: what `rbcx render` draws and a recording's [[figure]] asks for.
+struct FigureSpec {
+  std::string view = "3d";           // 3d | profile | montage | plot
+  std::vector<double> times;         // snapshot t*; empty: the last (3d, profile) or 4 spread (montage)
+  view::ViewOptions options;
+  bool montage_3d = false;
+  std::vector<std::string> labels;   // one per run (plot legends, montage titles)
+  std::vector<std::string> references;  // CSV curves for plots
+};
+// Several runs: plot overlays them; montage shows one panel per run at the first time. Throws
+// std::runtime_error for a time outside a run or a run without snapshots.
+view::Frame figure_frame(const std::vector<const io::ResultsReader*>& runs, const FigureSpec& f);
+
 }  // namespace rbcx::app

@@ -25,6 +25,7 @@ class MovieWriter {
   std::string path_, partial_;
   int width_, height_;
   std::FILE* pipe_ = nullptr;
+  int child_ = -1;  // ffmpeg's process id
   long frames_ = 0;
 };
 

@@ -112,7 +112,7 @@ Recording load_recording(const std::string& path, const std::string& preset) {
   }
   Recording r;
   r.path = path;
-  only(c, root, "", {"description", "scene", "overrides", "preset", "capture", "variant", "at"});
+  only(c, root, "", {"description", "scene", "overrides", "preset", "capture", "variant", "at", "figure"});
   if (auto n = root.get("description")) r.description = text(c, *n, "description");
   const toml::node* scene = root.get("scene");
   if (!scene) throw RecordingError(path + ": scene is missing (the scene file to start from, relative to the recording)");
@@ -212,6 +212,39 @@ Recording load_recording(const std::string& path, const std::string& preset) {
         ch.panel = *b;
       }
       r.timeline.push_back(std::move(ch));
+    }
+  }
+  if (auto n = root.get("figure")) {
+    const toml::array* a = n->as_array();
+    if (!a || !a->is_array_of_tables()) c.fail(n->source(), "figure", "must be [[figure]] tables");
+    std::set<std::string> names;
+    for (const toml::node& e : *a) {
+      const toml::table& t = *e.as_table();
+      only(c, t, "figure.", {"name", "view", "t", "colour", "flow", "montage_3d", "runs"});
+      Figure f;
+      const toml::node* nm = t.get("name");
+      if (!nm) c.fail(e.source(), "figure.name", "is missing (the PNG's file name, without .png)");
+      f.name = text(c, *nm, "figure.name");
+      if (f.name.empty() || f.name.find_first_of("/\\ ") != std::string::npos || !names.insert(f.name).second)
+        c.fail(nm->source(), "figure.name", "must be a unique file name without '/', '\\' or spaces");
+      if (!r.results) c.fail(e.source(), "figure", "needs \"results\" in capture.outputs (figures are drawn from them)");
+      if (auto v = t.get("view")) f.view = text(c, *v, "figure.view", {"3d", "profile", "montage", "plot"});
+      if (auto v = t.get("colour")) f.colour = text(c, *v, "figure.colour", colours);
+      if (auto v = t.get("flow")) f.flow = text(c, *v, "figure.flow", flows);
+      if (auto v = t.get("runs")) f.all_runs = text(c, *v, "figure.runs", {"all", "first"}) == "all";
+      if (auto v = t.get("montage_3d")) {
+        const auto b = v->value_exact<bool>();
+        if (!b) c.fail(v->source(), "figure.montage_3d", "must be true or false");
+        f.montage_3d = *b;
+      }
+      if (auto v = t.get("t")) {
+        if (const toml::array* ts = v->as_array()) {
+          for (const toml::node& x : *ts) f.times.push_back(number(c, x, "figure.t", 0, 1e5));
+        } else {
+          f.times.push_back(number(c, *v, "figure.t", 0, 1e5));
+        }
+      }
+      r.figures.push_back(std::move(f));
     }
   }
   return r;

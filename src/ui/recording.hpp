@@ -12,6 +12,9 @@
 //   [[variant]]  label, [variant.overrides]: several cells side by side (up to 4), one solver each
 //   [[at]]       t (t*), and any of: G, theta0_deg, mesh_level, view = "3d" | "profile",
 //                colour, flow, azimuth, elevation, distance, panel (shown or hidden)
+//   [[figure]]   name, view = "3d" | "profile" | "montage" | "plot", t (a t* or a list), colour,
+//                flow, montage_3d, runs = "all" | "first": rendered from the results at the end
+//                into DIR/NAME.png (the paper's figures)
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -34,6 +37,12 @@ struct Change {
   std::string where;  // file:line for messages
 };
 
+struct Figure {
+  std::string name, view = "plot", colour = "none", flow = "lab";
+  std::vector<double> times;
+  bool montage_3d = false, all_runs = true;
+};
+
 struct Variant {
   std::string label;
   std::vector<std::string> overrides;  // "key=value"
@@ -50,6 +59,7 @@ struct Recording {
   bool png_small = false;
   std::vector<Variant> variants;       // empty: one cell
   std::vector<Change> timeline;        // sorted by t (checked increasing)
+  std::vector<Figure> figures;
 };
 
 // Throws RecordingError. `preset` ("" for none) must be one the file defines.

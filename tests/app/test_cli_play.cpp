@@ -43,7 +43,7 @@ fs::path write_recording(const fs::path& dir, bool panel) {
                                       "[domain]\nbox = 5\nresolution = 3\n[run]\nt_end = 0.3\nsnapshot_every = 0.1\n";
   const fs::path rec = dir / (panel ? "rec.toml" : "rec_nopanel.toml");
   std::ofstream(rec) << "description = \"test\"\nscene = \"tiny.toml\"\n[capture]\nevery = 0.1\nsize = \"320x240\"\n"
-                        "outputs = [\"frames\", \"results\"]\n[[at]]\nt = 0\npanel = "
+                        "outputs = [\"frames\", \"results\", \"movie\"]\n[[at]]\nt = 0\npanel = "
                      << (panel ? "true" : "false") << "\n[[at]]\nt = 0.15\nG = 0.1\n";
   return rec;
 }
@@ -68,6 +68,9 @@ TEST(Play, SameRecordingGivesIdenticalFramesAndResults) {
   EXPECT_FALSE(fs::exists(dir / "a" / "frames" / "frame_00004.png"));
   EXPECT_EQ(bytes(dir / "a" / "results.h5"), bytes(dir / "b" / "results.h5"));
   EXPECT_GT(bytes(dir / "a" / "results.h5").size(), 10000u);
+  // The results are complete while ffmpeg runs beside them (it must not hold their lock).
+  EXPECT_TRUE(fs::exists(dir / "a" / "results.xdmf"));
+  EXPECT_TRUE(fs::exists(dir / "a" / "movie.mp4"));
   fs::remove_all(dir);
 }
 
