@@ -2,29 +2,18 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "shell.hpp"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <string>
 
 using ::testing::HasSubstr;
+using namespace cli_test;
 namespace fs = std::filesystem;
 
 namespace {
-struct Result {
-  int code;
-  std::string out;
-};
-// Runs rbcx with arguments, stdout and stderr together.
-Result rbcx(const std::string& args) {
-  const std::string cmd = std::string(RBCX_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 512> buf;
-  while (fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = pclose(p);
-  return {WEXITSTATUS(status), out};
-}
 const std::string scenes = std::string(RBCX_SOURCE_DIR) + "/assets/scenes/";
 }  // namespace
 

@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "shell.hpp"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -17,21 +19,10 @@
 #include <stb/stb_image.h>
 
 using ::testing::HasSubstr;
+using namespace cli_test;
 namespace fs = std::filesystem;
 
 namespace {
-struct Result {
-  int code;
-  std::string out;
-};
-Result rbcx(const std::string& args) {
-  FILE* p = popen((std::string(RBCX_BINARY) + " " + args + " 2>&1").c_str(), "r");
-  std::string out;
-  std::array<char, 512> buf;
-  while (fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = pclose(p);
-  return {WEXITSTATUS(status), out};
-}
 std::string bytes(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

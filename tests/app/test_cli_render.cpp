@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "shell.hpp"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -12,22 +14,10 @@
 #include <unistd.h>
 
 using ::testing::HasSubstr;
+using namespace cli_test;
 namespace fs = std::filesystem;
 
 namespace {
-struct Result {
-  int code;
-  std::string out;
-};
-Result shell(const std::string& cmd) {
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  std::string out;
-  std::array<char, 512> buf;
-  while (fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = pclose(p);
-  return {WEXITSTATUS(status), out};
-}
-Result rbcx(const std::string& args) { return shell(std::string(RBCX_BINARY) + " " + args); }
 
 // One small run shared by the tests: 5 snapshots of a level-2 sphere.
 class Render : public ::testing::Test {
