@@ -112,7 +112,7 @@ Recording load_recording(const std::string& path, const std::string& preset) {
   }
   Recording r;
   r.path = path;
-  only(c, root, "", {"description", "scene", "overrides", "preset", "capture", "variant", "at", "figure"});
+  only(c, root, "", {"description", "scene", "overrides", "preset", "capture", "variant", "set", "figure"});
   if (auto n = root.get("description")) r.description = text(c, *n, "description");
   const toml::node* scene = root.get("scene");
   if (!scene) throw RecordingError(path + ": scene is missing (the scene file to start from, relative to the recording)");
@@ -179,36 +179,36 @@ Recording load_recording(const std::string& path, const std::string& preset) {
     }
     if (r.variants.size() > 4) c.fail(n->source(), "variant", "at most 4 variants fit side by side");
   }
-  if (auto n = root.get("at")) {
+  if (auto n = root.get("set")) {
     const toml::array* a = n->as_array();
-    if (!a || !a->is_array_of_tables()) c.fail(n->source(), "at", "must be [[at]] tables");
+    if (!a || !a->is_array_of_tables()) c.fail(n->source(), "set", "must be [[set]] tables");
     for (const toml::node& e : *a) {
       const toml::table& t = *e.as_table();
-      only(c, t, "at.", {"t", "G", "theta0_deg", "mesh_level", "view", "colour", "flow", "azimuth", "elevation", "distance", "panel"});
+      only(c, t, "set.", {"t", "G", "theta0_deg", "mesh_level", "view", "colour", "flow", "azimuth", "elevation", "distance", "panel"});
       Change ch;
       ch.where = c.at(e.source());
       const toml::node* tn = t.get("t");
-      if (!tn) c.fail(e.source(), "at.t", "is missing: every [[at]] needs the t* it applies at");
-      ch.t = number(c, *tn, "at.t", 0, 1e5);
+      if (!tn) c.fail(e.source(), "set.t", "is missing: every [[set]] needs the t* it applies at");
+      ch.t = number(c, *tn, "set.t", 0, 1e5);
       if (!r.timeline.empty() && !(ch.t > r.timeline.back().t))
-        c.fail(tn->source(), "at.t", "must increase from one [[at]] to the next (" + std::to_string(ch.t) + " follows " +
+        c.fail(tn->source(), "set.t", "must increase from one [[set]] to the next (" + std::to_string(ch.t) + " follows " +
                                          std::to_string(r.timeline.back().t) + ")");
-      if (auto v = t.get("G")) ch.G = number(c, *v, "at.G", 1e-5, 10);
-      if (auto v = t.get("theta0_deg")) ch.theta0_deg = number(c, *v, "at.theta0_deg", -180, 180);
+      if (auto v = t.get("G")) ch.G = number(c, *v, "set.G", 1e-5, 10);
+      if (auto v = t.get("theta0_deg")) ch.theta0_deg = number(c, *v, "set.theta0_deg", -180, 180);
       if (auto v = t.get("mesh_level")) {
         const auto i = v->value_exact<int64_t>();
-        if (!i || *i < 0 || *i > 5) c.fail(v->source(), "at.mesh_level", "must be an integer 0..5");
+        if (!i || *i < 0 || *i > 5) c.fail(v->source(), "set.mesh_level", "must be an integer 0..5");
         ch.mesh_level = static_cast<int>(*i);
       }
-      if (auto v = t.get("view")) ch.view = text(c, *v, "at.view", views);
-      if (auto v = t.get("colour")) ch.colour = text(c, *v, "at.colour", colours);
-      if (auto v = t.get("flow")) ch.flow = text(c, *v, "at.flow", flows);
-      if (auto v = t.get("azimuth")) ch.azimuth = static_cast<float>(number(c, *v, "at.azimuth", -360, 360));
-      if (auto v = t.get("elevation")) ch.elevation = static_cast<float>(number(c, *v, "at.elevation", -89, 89));
-      if (auto v = t.get("distance")) ch.distance = static_cast<float>(number(c, *v, "at.distance", 1.5, 100));
+      if (auto v = t.get("view")) ch.view = text(c, *v, "set.view", views);
+      if (auto v = t.get("colour")) ch.colour = text(c, *v, "set.colour", colours);
+      if (auto v = t.get("flow")) ch.flow = text(c, *v, "set.flow", flows);
+      if (auto v = t.get("azimuth")) ch.azimuth = static_cast<float>(number(c, *v, "set.azimuth", -360, 360));
+      if (auto v = t.get("elevation")) ch.elevation = static_cast<float>(number(c, *v, "set.elevation", -89, 89));
+      if (auto v = t.get("distance")) ch.distance = static_cast<float>(number(c, *v, "set.distance", 1.5, 100));
       if (auto v = t.get("panel")) {
         const auto b = v->value_exact<bool>();
-        if (!b) c.fail(v->source(), "at.panel", "must be true or false");
+        if (!b) c.fail(v->source(), "set.panel", "must be true or false");
         ch.panel = *b;
       }
       r.timeline.push_back(std::move(ch));

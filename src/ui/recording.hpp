@@ -10,7 +10,7 @@
 //   [capture]    every (t*), t_end (t*), size = "WxH", outputs = ["frames", "movie", "results"],
 //                tstar_per_second (movie pace), png = "fast" | "small"
 //   [[variant]]  label, [variant.overrides]: several cells side by side (up to 4), one solver each
-//   [[at]]       t (t*), and any of: G, theta0_deg, mesh_level, view = "3d" | "profile",
+//   [[set]]      t (t*), and any of: G, theta0_deg, mesh_level, view = "3d" | "profile",
 //                colour, flow, azimuth, elevation, distance, panel (shown or hidden)
 //   [[figure]]   name, view = "3d" | "profile" | "montage" | "plot", t (a t* or a list), colour,
 //                flow, montage_3d, runs = "all" | "first": rendered from the results at the end

@@ -34,8 +34,8 @@ fs::path write_recording(const fs::path& dir, bool panel) {
                                       "[domain]\nbox = 5\nresolution = 3\n[run]\nt_end = 0.3\nsnapshot_every = 0.1\n";
   const fs::path rec = dir / (panel ? "rec.toml" : "rec_nopanel.toml");
   std::ofstream(rec) << "description = \"test\"\nscene = \"tiny.toml\"\n[capture]\nevery = 0.1\nsize = \"320x240\"\n"
-                        "outputs = [\"frames\", \"results\", \"movie\"]\n[[at]]\nt = 0\npanel = "
-                     << (panel ? "true" : "false") << "\n[[at]]\nt = 0.15\nG = 0.1\n";
+                        "outputs = [\"frames\", \"results\", \"movie\"]\n[[set]]\nt = 0\npanel = "
+                     << (panel ? "true" : "false") << "\n[[set]]\nt = 0.15\nG = 0.1\n";
   return rec;
 }
 fs::path temp(const char* name) { return fs::temp_directory_path() / (std::string(name) + std::to_string(getpid())); }
@@ -97,10 +97,10 @@ TEST(Play, BadRecordingFailsBeforeAnySimulation) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir / "s.toml") << "[flow]\nG = 0.1\n";
-  std::ofstream(dir / "bad.toml") << "description = \"x\"\nscene = \"s.toml\"\n[[at]]\nt = 1\n[[at]]\nt = 0.5\n";
+  std::ofstream(dir / "bad.toml") << "description = \"x\"\nscene = \"s.toml\"\n[[set]]\nt = 1\n[[set]]\nt = 0.5\n";
   Result r = rbcx("play " + (dir / "bad.toml").string() + " --out " + (dir / "out").string());
   EXPECT_EQ(r.code, 1);
-  EXPECT_THAT(r.out, HasSubstr("bad.toml:6:5: at.t must increase"));
+  EXPECT_THAT(r.out, HasSubstr("bad.toml:6:5: set.t must increase"));
   EXPECT_FALSE(fs::exists(dir / "out"));
   std::ofstream(dir / "bad2.toml") << "description = \"x\"\nscene = \"s.toml\"\n[overrides]\nflow.G = -1\n";
   r = rbcx("play " + (dir / "bad2.toml").string() + " --out " + (dir / "out").string());

@@ -42,12 +42,12 @@ std::string error_of(const std::string& text, const std::string& preset = "") {
 
 TEST(Recording, BadInputNamesFileLineAndKey) {
   const std::string ok = "description = \"x\"\nscene = \"scene.toml\"\n";
-  EXPECT_EQ(error_of(ok + "[[at]]\nt = 0\nG = 0.2\n"), "");
+  EXPECT_EQ(error_of(ok + "[[set]]\nt = 0\nG = 0.2\n"), "");
   EXPECT_THAT(error_of(ok + "[capture]\nfps = 3\n"), HasSubstr("rec.toml:4:1: capture.fps is not a key here; allowed: every"));
-  EXPECT_THAT(error_of(ok + "[[at]]\nt = 2\n[[at]]\nt = 1\n"), HasSubstr("rec.toml:6:5: at.t must increase"));
-  EXPECT_THAT(error_of(ok + "[[at]]\nt = 0\nview = \"top\"\n"), HasSubstr(":5:8: at.view is \"top\"; allowed: \"3d\", \"profile\""));
-  EXPECT_THAT(error_of(ok + "[[at]]\nG = 0.2\n"), HasSubstr("at.t is missing"));
-  EXPECT_THAT(error_of(ok + "[[at]]\nt = 0\nmesh_level = 7\n"), HasSubstr("at.mesh_level must be an integer 0..5"));
+  EXPECT_THAT(error_of(ok + "[[set]]\nt = 2\n[[set]]\nt = 1\n"), HasSubstr("rec.toml:6:5: set.t must increase"));
+  EXPECT_THAT(error_of(ok + "[[set]]\nt = 0\nview = \"top\"\n"), HasSubstr(":5:8: set.view is \"top\"; allowed: \"3d\", \"profile\""));
+  EXPECT_THAT(error_of(ok + "[[set]]\nG = 0.2\n"), HasSubstr("set.t is missing"));
+  EXPECT_THAT(error_of(ok + "[[set]]\nt = 0\nmesh_level = 7\n"), HasSubstr("set.mesh_level must be an integer 0..5"));
   EXPECT_THAT(error_of(ok + "[capture]\nsize = \"1281x720\"\n"), HasSubstr("capture.size must be \"WIDTHxHEIGHT\", even"));
   EXPECT_THAT(error_of("scene = \"nowhere.toml\"\n"), HasSubstr("scene names"));
   EXPECT_THAT(error_of(ok, "fast"), HasSubstr("no preset 'fast' (it defines none)"));
