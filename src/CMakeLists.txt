@@ -67,7 +67,8 @@ rbcx_target_defaults(rbcx_scene)
 find_package(HDF5 REQUIRED COMPONENTS C)
 add_library(rbcx_io STATIC
   io/results.cpp
-  io/results_reader.cpp)
+  io/results_reader.cpp
+  io/checkpoint.cpp)
 target_include_directories(rbcx_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(rbcx_io PUBLIC rbcx_membrane ${HDF5_C_LIBRARIES})
 target_compile_definitions(rbcx_io PUBLIC ${HDF5_C_DEFINITIONS})

@@ -66,10 +66,11 @@ rbcx_test(test_ui_threads threads
   ui/test_recording.cpp)
 target_compile_definitions(test_ui_threads PRIVATE RBCX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-set(RBCX_TEST_LIBS "")
+set(RBCX_TEST_LIBS rbcx_io)
 rbcx_test(test_cli_fast fast
   app/test_cli.cpp
   app/test_cli_render.cpp
-  app/test_cli_play.cpp)
+  app/test_cli_play.cpp
+  app/test_cli_resume.cpp)
 target_compile_definitions(test_cli_fast PRIVATE RBCX_BINARY="$<TARGET_FILE:rbcx>" RBCX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli_fast rbcx)

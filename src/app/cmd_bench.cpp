@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
+#include <thread>
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
@@ -261,56 +262,66 @@ int bench_render_cmd(int argc, char** argv) {
 }
 
 const char* play_usage =
-    "usage: rbcx bench play [--scene FILE] [--t-end T] [--every T] [--set k=v]...\n"
+    "usage: rbcx bench play [--scene FILE] [--t-end T] [--every T] [--repeats N] [--set k=v]...\n"
     "What rendering while recording costs the solver: the same session (default: the validation\n"
     "scene at its default level 4, a frame every 0.1 t*) run twice on its solver thread, once with\n"
     "frames taken and discarded and once rendered at 1280x720 with the panel, PNG-encoded (on the\n"
-    "writer thread) and piped to ffmpeg; reports solver steps/s of both and their ratio.\n";
+    "writer thread) and piped to ffmpeg, alternately, N times each (default 2); reports solver\n"
+    "steps/s of both and their ratio.\n";
 
-// Solver seconds of one session; `render` draws, encodes and pipes every frame.
+// Seconds of one session; `render` draws, encodes and pipes every frame. The frames are taken on
+// a thread of their own which, when rendering, yields to the solver as `rbcx play` does, so
+// the priority of this (the calling) thread never changes between runs.
 double play_once(const std::string& scene, const std::vector<std::string>& sets, double t_end, double every, bool render,
                  long& steps) {
   ui::SessionOptions o;
   o.frame_every = every;
   o.t_end = t_end;
   ui::Session s(scene, sets, o);
-  std::unique_ptr<render::Renderer> r;
-  std::unique_ptr<render::AsyncPngWriter> png;
-  std::unique_ptr<render::MovieWriter> movie;
   const std::string dir = (std::filesystem::temp_directory_path() / "rbcx_bench_play").string();
+  std::string error;
   const auto t0 = std::chrono::steady_clock::now();
   s.start();
-  if (render) {
-    // As `rbcx play` does: the rendering thread yields to the solver (this is the second run:
-    // the first, without rendering, ran at normal priority).
-    yield_to_solver();
-    std::filesystem::create_directories(dir);
-    r = std::make_unique<render::Renderer>();
-    png = std::make_unique<render::AsyncPngWriter>();
-    movie = std::make_unique<render::MovieWriter>(dir + "/movie.mp4", 1280, 720, 10.0);
-  }
-  ui::Frame f;
-  long k = 0;
-  while (s.next(f)) {
-    if (!f.error.empty()) throw std::runtime_error(f.error);
-    steps = f.steps;
-    if (!render) continue;
-    view::ViewOptions vo;
-    vo.width = 1280 - 362;
-    vo.height = 720;
-    view::Frame fr = view::view_3d(f.snapshot, vo);
-    fr.width = 1280;
-    ui::PanelView pv;
-    render::Image img = r->render(fr, [&] { ui::draw_panel(f, pv, 1280, 720); });
-    movie->add(img);
-    png->write(dir + "/frame_" + std::to_string(k++) + ".png", std::move(img));
-  }
+  std::thread consumer([&] {
+    try {
+      std::unique_ptr<render::Renderer> r;
+      std::unique_ptr<render::AsyncPngWriter> png;
+      std::unique_ptr<render::MovieWriter> movie;
+      if (render) {
+        yield_to_solver();
+        std::filesystem::create_directories(dir);
+        r = std::make_unique<render::Renderer>();
+        png = std::make_unique<render::AsyncPngWriter>();
+        movie = std::make_unique<render::MovieWriter>(dir + "/movie.mp4", 1280, 720, 10.0);
+      }
+      ui::Frame f;
+      long k = 0;
+      while (s.next(f)) {
+        if (!f.error.empty()) throw std::runtime_error(f.error);
+        steps = f.steps;
+        if (!render) continue;
+        view::ViewOptions vo;
+        vo.width = 1280 - 362;
+        vo.height = 720;
+        view::Frame fr = view::view_3d(f.snapshot, vo);
+        fr.width = 1280;
+        ui::PanelView pv;
+        render::Image img = r->render(fr, [&] { ui::draw_panel(f, pv, 1280, 720); });
+        movie->add(img);
+        png->write(dir + "/frame_" + std::to_string(k++) + ".png", std::move(img));
+      }
+      if (render) {
+        png->flush();
+        movie->finish();
+      }
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+  });
+  consumer.join();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (render) {
-    png->flush();
-    movie->finish();
-    std::filesystem::remove_all(dir);
-  }
+  std::filesystem::remove_all(dir);
+  if (!error.empty()) throw std::runtime_error(error);
   return seconds;
 }
 
@@ -318,6 +329,7 @@ int bench_play_cmd(int argc, char** argv) {
   std::string scene = std::string(RBCX_SOURCE_DIR) + "/assets/scenes/validation_G0.2.toml";
   std::vector<std::string> sets;
   double t_end = 0.3, every = 0.1;
+  int repeats = 2;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     auto value = [&]() -> std::string {
@@ -335,18 +347,32 @@ int bench_play_cmd(int argc, char** argv) {
       t_end = seconds_arg(value());
     } else if (arg == "--every") {
       every = seconds_arg(value());
+    } else if (arg == "--repeats") {
+      repeats = int_list("--repeats", value(), 1, 20).front();
     } else {
       throw UsageError{"bench", "unknown option '" + arg + "' for `bench play`"};
     }
   }
-  long steps_bare = 0, steps_render = 0;
-  const double bare = play_once(scene, sets, t_end, every, false, steps_bare);
-  const double drawn = play_once(scene, sets, t_end, every, true, steps_render);
+  // Alternating runs (bare, rendered, bare, rendered): this machine's speed drifts by several
+  // percent from minute to minute, and alternating spreads the drift over both.
+  double rate[2] = {0, 0}, lo[2] = {1e300, 1e300}, hi[2] = {0, 0};
+  long steps = 0;
+  for (int rep = 0; rep < 2 * repeats; ++rep) {
+    const int drawn = rep % 2;
+    long n = 0;
+    const double sec = play_once(scene, sets, t_end, every, drawn == 1, n);
+    const double r = n / sec;
+    steps = n;
+    rate[drawn] += r / repeats;
+    lo[drawn] = std::min(lo[drawn], r);
+    hi[drawn] = std::max(hi[drawn], r);
+  }
   const double frames = std::floor(t_end / every + 1e-9) + 1;
-  std::printf("session to t* = %g, a frame every %g t* (%.0f frames), %ld steps\n", t_end, every, frames, steps_bare);
-  std::printf("  frames discarded:          %8.2f s  %8.1f steps/s\n", bare, steps_bare / bare);
-  std::printf("  rendered + PNG + movie:    %8.2f s  %8.1f steps/s\n", drawn, steps_render / drawn);
-  std::printf("  solver speed kept:         %7.1f%%  (goal >= 90%%)\n", 100.0 * (steps_render / drawn) / (steps_bare / bare));
+  std::printf("session to t* = %g, a frame every %g t* (%.0f frames), %ld steps, %d runs of each\n", t_end, every, frames,
+              steps, repeats);
+  std::printf("  frames discarded:          %8.1f steps/s (%.1f-%.1f)\n", rate[0], lo[0], hi[0]);
+  std::printf("  rendered + PNG + movie:    %8.1f steps/s (%.1f-%.1f)\n", rate[1], lo[1], hi[1]);
+  std::printf("  solver speed kept:         %7.1f%%  (goal >= 90%%)\n", 100.0 * rate[1] / rate[0]);
   return 0;
 }
 

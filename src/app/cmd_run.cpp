@@ -10,10 +10,12 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include "app/commands.hpp"
 #include "app/run_output.hpp"
+#include "io/checkpoint.hpp"
 #include "scene/scene.hpp"
 #include "sim/regime.hpp"
 #include "sim/simulation.hpp"
@@ -25,10 +27,17 @@ scene::Scene scene_from_args(const char* command, int argc, char** argv, int& a)
 namespace {
 
 const char* run_usage =
-    "usage: rbcx run SCENE [--set section.key=value]... [--out DIR]\n"
+    "usage: rbcx run SCENE [--set section.key=value]... [--out DIR] [--until T]\n"
+    "       rbcx run --resume DIR [--until T]\n"
     "Simulates the scene and writes DIR/results.h5 (time series, mesh, snapshots) and\n"
     "DIR/results.xdmf (opens in ParaView). DIR defaults to rbcx-out. Ctrl-C or SIGTERM stop the\n"
-    "run cleanly with the data so far intact.\n";
+    "run cleanly with the data so far intact and DIR/checkpoint.h5 written; --until T stops the\n"
+    "same way at t* = T. --resume DIR continues from DIR/checkpoint.h5 and gives the same time\n"
+    "series as an uninterrupted run (bit for bit with the same thread count).\n";
+
+// A checkpoint at most this often while running (it holds the whole lattice: 200 MB at level 4),
+// and always when the run stops.
+constexpr double checkpoint_every_seconds = 300;
 
 std::atomic<int> stop_signal{0};
 extern "C" void on_signal(int sig) { stop_signal = sig; }
@@ -49,19 +58,40 @@ int cmd_run(int argc, char** argv) {
   }
   int a = 1;
   scene::Scene sc;
-  try {
-    sc = scene_from_args("run", argc, argv, a);
-  } catch (const scene::SceneError& e) {
-    std::fprintf(stderr, "rbcx run: %s\n", e.what());
-    return 1;
-  }
   std::string out = "rbcx-out";
+  io::Checkpoint resume;
+  bool resuming = false;
+  double until = -1;
+  if (argc >= 2 && !std::strcmp(argv[1], "--resume")) {
+    if (argc < 3) throw UsageError{"run", "--resume needs the folder of the run to continue"};
+    out = argv[2];
+    a = 3;
+    try {
+      resume = io::read_checkpoint(out + "/checkpoint.h5");
+      sc = scene::parse(resume.scene_toml, out + "/checkpoint.h5 (its scene)");
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "rbcx run: cannot resume: %s\n", e.what());
+      return 1;
+    }
+    resuming = true;
+  } else {
+    try {
+      sc = scene_from_args("run", argc, argv, a);
+    } catch (const scene::SceneError& e) {
+      std::fprintf(stderr, "rbcx run: %s\n", e.what());
+      return 1;
+    }
+  }
   for (; a < argc; ++a) {
     const std::string arg = argv[a];
-    if (arg == "--out" && a + 1 < argc) {
+    if (arg == "--out" && a + 1 < argc && !resuming) {
       out = argv[++a];
+    } else if (arg == "--until" && a + 1 < argc) {
+      char* end = nullptr;
+      until = std::strtod(argv[++a], &end);
+      if (*end || !(until > 0)) throw UsageError{"run", "--until takes a positive t*, got '" + std::string(argv[a]) + "'"};
     } else {
-      throw UsageError{"run", "unknown option '" + arg + "'"};
+      throw UsageError{"run", "unknown option '" + arg + "'" + (resuming ? " (a resumed run keeps its scene and folder)" : "")};
     }
   }
   for (const std::string& w : sc.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
@@ -69,9 +99,37 @@ int cmd_run(int argc, char** argv) {
   const sim::RunSetup setup = scene::run_setup(sc);
   sim::Simulation run(setup);
   const sim::LatticeUnits& u = run.units();
+  if (resuming) {
+    sim::State st;
+    st.steps = resume.steps;
+    st.t_star = resume.t_star;
+    st.X = std::move(resume.positions);
+    st.populations = std::move(resume.populations);
+    try {
+      run.restore(st);
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "rbcx run: cannot resume %s: %s\n", out.c_str(), e.what());
+      return 1;
+    }
+  }
   std::filesystem::create_directories(out);
   const std::string h5 = out + "/results.h5";
-  RunOutput results(h5, sc, run);
+  std::unique_ptr<RunOutput> output = resuming ? std::make_unique<RunOutput>(h5, sc, run, resume.samples, resume.snapshots)
+                                               : std::make_unique<RunOutput>(h5, sc, run);
+  RunOutput& results = *output;
+  auto checkpoint = [&] {
+    io::Checkpoint c;
+    c.scene_toml = scene::to_toml(sc);
+    c.rbcx_version = RBCX_VERSION;
+    const sim::State st = run.state();
+    c.steps = st.steps;
+    c.t_star = st.t_star;
+    c.positions = st.X;
+    c.populations = st.populations;
+    c.samples = results.samples();
+    c.snapshots = results.snapshots();
+    io::write_checkpoint(out + "/checkpoint.h5", c);
+  };
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -83,12 +141,24 @@ int cmd_run(int argc, char** argv) {
 
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
-  results.sample(run, sc.snapshot_every > 0);
-  long next_output = 1, next_snapshot = 1;
+  auto last_checkpoint = t0;
+  const long steps0 = run.steps();
+  // Outputs fall at multiples of output_every (and snapshots of snapshot_every), counted from
+  // t* = 0; a resumed run picks the counts up from its checkpoint.
+  long next_output = results.samples(), next_snapshot = results.snapshots();
+  if (!resuming) {
+    results.sample(run, sc.snapshot_every > 0);
+    next_output = 1;
+    next_snapshot = 1;
+  } else {
+    std::printf("resuming at t* = %.4g (step %ld, %ld samples, %ld snapshots)\n", run.t_star(), run.steps(),
+                results.samples(), results.snapshots());
+  }
+  const double t_stop = until > 0 ? std::min(until, sc.t_end) : sc.t_end;
   int last_decile = 0;
   std::string stopped;
-  while (run.t_star() < sc.t_end - 1e-12) {
-    const double t_out = std::min(sc.t_end, next_output * sc.output_every);
+  while (run.t_star() < t_stop - 1e-12) {
+    const double t_out = std::min(t_stop, next_output * sc.output_every);
     // Step to the next output time, watching for a signal and for a blow-up.
     const long target = static_cast<long>(std::ceil(t_out * u.steps_per_tstar - 1e-9));
     while (run.steps() < target && !stop_signal) run.step();
@@ -101,13 +171,19 @@ int cmd_run(int argc, char** argv) {
                 " (numerical instability); lower flow.Re or use flow.Re = \"auto\" (see rbcx check)";
       break;
     }
+    // --until may stop between outputs: no sample there, only the checkpoint.
+    if (run.t_star() < next_output * sc.output_every - 1e-9 && run.t_star() < sc.t_end - 1e-12) break;
     const bool snap = sc.snapshot_every > 0 && run.t_star() >= next_snapshot * sc.snapshot_every - 1e-9;
     results.sample(run, snap);
     if (snap) ++next_snapshot;
     ++next_output;
+    if (snap && std::chrono::duration<double>(clock::now() - last_checkpoint).count() > checkpoint_every_seconds) {
+      checkpoint();
+      last_checkpoint = clock::now();
+    }
     const double wall = std::chrono::duration<double>(clock::now() - t0).count();
     results.progress(run);
-    const double rate = run.steps() / std::max(wall, 1e-9);
+    const double rate = (run.steps() - steps0) / std::max(wall, 1e-9);
     const double left = (total_steps - run.steps()) / std::max(rate, 1e-9);
     if (tty) {
       const int bar = static_cast<int>(30.0 * run.steps() / total_steps);
@@ -125,14 +201,22 @@ int cmd_run(int argc, char** argv) {
   }
   const double wall = std::chrono::duration<double>(clock::now() - t0).count();
   results.progress(run);
+  // The state to continue from, whatever ended the run (a blow-up keeps the last good one).
+  if (run.positions().allFinite()) checkpoint();
   const sim::Regime regime = results.finish();
   if (tty) std::printf("\n");
   if (!stopped.empty()) {
-    std::fprintf(stderr, "rbcx run: %s at t* = %.4g; results so far are in %s\n", stopped.c_str(), run.t_star(), h5.c_str());
+    std::fprintf(stderr, "rbcx run: %s at t* = %.4g; results so far are in %s%s\n", stopped.c_str(), run.t_star(),
+                 h5.c_str(), stop_signal ? "; continue with rbcx run --resume " : "");
+    if (stop_signal) std::fprintf(stderr, "%s\n", out.c_str());
     return stop_signal ? 128 + stop_signal : 3;
   }
+  if (run.t_star() < sc.t_end - 1e-12) {
+    std::printf("stopped at t* = %.4g as asked (--until); continue with rbcx run --resume %s\n", run.t_star(), out.c_str());
+    return 0;
+  }
   std::printf("done: t* = %g in %s (%ld steps, %.0f steps/s); %ld samples, %ld snapshots\n", run.t_star(),
-              clock_text(wall).c_str(), run.steps(), run.steps() / std::max(wall, 1e-9), results.samples(),
+              clock_text(wall).c_str(), run.steps(), (run.steps() - steps0) / std::max(wall, 1e-9), results.samples(),
               results.snapshots());
   if (regime.motion == sim::Motion::tumbling)
     std::printf("regime: tumbling, half-turn period %.3g t*\n", regime.period);

@@ -2,16 +2,41 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <filesystem>
 
+#include "io/results_reader.hpp"
 #include "sim/slice.hpp"
 
 namespace rbcx::app {
 
+void RunOutput::describe(const scene::Scene& sc, const sim::Simulation& run) {
+  const std::filesystem::path p(h5_);
+  xdmf_ = (p.parent_path() / (p.stem().string() + ".xdmf")).string();
+  slices_ = sim::has(sc.effects, sim::Effect::flow_field);
+  nodes_ = run.cell().mesh.size();
+  triangles_ = static_cast<int>(run.cell().mesh.triangles.size());
+}
+
+RunOutput::RunOutput(const std::string& h5, const scene::Scene& sc, const sim::Simulation& run, long samples,
+                     long snapshots)
+    : h5_(h5), scene_(sc) {
+  describe(sc, run);
+  // The regime at the end needs the whole series: read back what the first part wrote.
+  {
+    const std::string from = std::filesystem::exists(h5 + ".partial") ? h5 + ".partial" : h5;
+    const io::ResultsReader r(from);
+    t_ = r.series("t_star");
+    theta_ = r.series("theta_deg");
+    marker_ = r.series("marker_angle_deg");
+    for (auto* v : {&t_, &theta_, &marker_}) v->resize(std::min<std::size_t>(v->size(), static_cast<std::size_t>(samples)));
+  }
+  writer_ = std::make_unique<io::ResultsWriter>(h5, samples, snapshots);
+}
+
 RunOutput::RunOutput(const std::string& h5, const scene::Scene& sc, const sim::Simulation& run)
     : h5_(h5), scene_(sc) {
-  const std::filesystem::path p(h5);
-  xdmf_ = (p.parent_path() / (p.stem().string() + ".xdmf")).string();
+  describe(sc, run);
   const sim::LatticeUnits& u = run.units();
   io::RunInfo info;
   info.G = sc.G;
@@ -27,7 +52,6 @@ RunOutput::RunOutput(const std::string& h5, const scene::Scene& sc, const sim::S
   info.marker_node = sim::has(sc.effects, sim::Effect::marker) ? run.cell().marker : -1;
   info.scene_toml = scene::to_toml(sc);
   info.rbcx_version = RBCX_VERSION;
-  slices_ = sim::has(sc.effects, sim::Effect::flow_field);
   if (slices_) {
     info.slice_nx = info.slice_ny = u.n;
     info.slice_x0_R = -0.5 * (u.n - 1) / sc.resolution;
@@ -35,8 +59,6 @@ RunOutput::RunOutput(const std::string& h5, const scene::Scene& sc, const sim::S
   }
   membrane::Mesh ref = run.cell().mesh;
   ref.nodes /= sc.resolution;
-  nodes_ = ref.size();
-  triangles_ = static_cast<int>(ref.triangles.size());
   writer_ = std::make_unique<io::ResultsWriter>(h5, info, ref);
 }
 

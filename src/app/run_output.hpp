@@ -18,6 +18,8 @@ class RunOutput {
  public:
   // Creates PATH.partial (see io::ResultsWriter). Throws std::runtime_error.
   RunOutput(const std::string& h5_path, const scene::Scene& sc, const sim::Simulation& run);
+  // Continues the results of an interrupted run (rbcx run --resume) from the checkpoint's counts.
+  RunOutput(const std::string& h5_path, const scene::Scene& sc, const sim::Simulation& run, long samples, long snapshots);
   // One output row, and a snapshot when asked (with the velocity slice if the effect is on).
   void sample(const sim::Simulation& run, bool snapshot);
   void progress(const sim::Simulation& run);
@@ -31,6 +33,7 @@ class RunOutput {
 
  private:
   double wall() const;
+  void describe(const scene::Scene& sc, const sim::Simulation& run);
   std::string h5_, xdmf_;
   scene::Scene scene_;
   int nodes_ = 0, triangles_ = 0;

@@ -1,6 +1,7 @@
 #include "io/results.hpp"
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
@@ -147,6 +148,45 @@ ResultsWriter::ResultsWriter(const std::string& path, const RunInfo& info, const
   H5Gclose(sn);
   H5Pclose(gpl);
   H5Pclose(dpl);
+  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+}
+
+ResultsWriter::ResultsWriter(const std::string& path, long samples, long snapshots)
+    : path_(path), partial_(path + ".partial") {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  namespace fs = std::filesystem;
+  if (!fs::exists(partial_)) {
+    if (!fs::exists(path)) throw std::runtime_error("cannot resume: neither " + path + " nor " + partial_ + " exists");
+    fs::copy_file(path, partial_);
+  }
+  file_ = H5Fopen(partial_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (file_ < 0) throw std::runtime_error("cannot reopen " + partial_ + " to continue it");
+  // Opens a growing dataset and cuts it back to `rows`.
+  auto reopen = [&](const std::string& name, long rows, hsize_t* tail, int tail_rank) {
+    hid_t d = H5Dopen2(file_, name.c_str(), H5P_DEFAULT);
+    if (d < 0) throw std::runtime_error(partial_ + ": no " + name + " to continue");
+    hid_t sp = H5Dget_space(d);
+    hsize_t dims[4] = {0, 0, 0, 0};
+    const int rank = H5Sget_simple_extent_ndims(sp);
+    H5Sget_simple_extent_dims(sp, dims, nullptr);
+    H5Sclose(sp);
+    if (rank != tail_rank + 1 || dims[0] < static_cast<hsize_t>(rows))
+      throw std::runtime_error(partial_ + ": " + name + " has " + std::to_string(dims[0]) + " rows, the checkpoint expects " +
+                               std::to_string(rows));
+    dims[0] = static_cast<hsize_t>(rows);
+    check(H5Dset_extent(d, dims), "cut back");
+    for (int r = 0; r < tail_rank; ++r) tail[r] = dims[r + 1];
+    return d;
+  };
+  for (int k = 0; k < sample_fields; ++k) series_[k] = reopen(std::string("/timeseries/") + series_names[k], samples, nullptr, 0);
+  snap_t_ = reopen("/snapshots/t_star", snapshots, nullptr, 0);
+  hsize_t tail[3] = {0, 0, 0};
+  snap_x_ = reopen("/snapshots/positions", snapshots, tail, 2);
+  nodes_ = static_cast<int>(tail[0]);
+  if (H5Lexists(file_, "/snapshots/velocity_slice", H5P_DEFAULT) > 0)
+    snap_u_ = reopen("/snapshots/velocity_slice", snapshots, slice_tail_, 3);
+  n_samples_ = samples;
+  n_snapshots_ = snapshots;
   H5Fflush(file_, H5F_SCOPE_GLOBAL);
 }
 

@@ -52,6 +52,10 @@ class ResultsWriter {
  public:
   // Creates PATH.partial with the root attributes and the mesh. Throws std::runtime_error.
   ResultsWriter(const std::string& path, const RunInfo& info, const membrane::Mesh& reference_in_R);
+  // Reopens the results of an interrupted run to continue it (rbcx run --resume): PATH.partial if
+  // a killed run left one, else a copy of PATH as PATH.partial; every series is cut back to
+  // `samples` rows and the snapshots to `snapshots`, the counts of the checkpoint resumed from.
+  ResultsWriter(const std::string& path, long samples, long snapshots);
   ~ResultsWriter();
   ResultsWriter(const ResultsWriter&) = delete;
   ResultsWriter& operator=(const ResultsWriter&) = delete;

@@ -239,6 +239,15 @@ std::array<double, 3> Lattice<T>::momentum() const {
 }
 
 template <class T>
+void Lattice<T>::restore_state(const T* data, std::size_t n, long steps) {
+  if (n != state_size() || steps < 0)
+    throw std::invalid_argument("lattice state of " + std::to_string(n) + " values does not fit this lattice (" +
+                                std::to_string(state_size()) + ")");
+  std::copy_n(data, n, f_.get());
+  steps_ = steps;
+}
+
+template <class T>
 void Lattice<T>::set_wall_speed(double u) {
   Params q = p_;
   q.wall_speed = u;

@@ -37,6 +37,12 @@ class Lattice {
   const Params& params() const { return p_; }
   std::size_t cells() const { return n_; }
   long steps() const { return steps_; }
+  // The raw state for checkpoints: the populations in their storage layout (parity, ghosts and
+  // padding included) and the step count. restore_state throws std::invalid_argument if the
+  // size does not match this lattice's.
+  std::size_t state_size() const { return static_cast<std::size_t>(d3q19::Q) * stride_; }
+  const T* state() const { return f_.get(); }
+  void restore_state(const T* data, std::size_t n, long steps);
   // Shear rate of the wall-driven Couette flow, 2 U / ny (walls ny apart).
   // Changes the wall speed from the next step on (a live change of the shear rate); validated
   // like Params::wall_speed, throws std::invalid_argument.

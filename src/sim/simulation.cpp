@@ -107,3 +107,24 @@ Diagnostics Simulation::diagnostics() const {
 }
 
 }  // namespace rbcx::sim
+
+namespace rbcx::sim {
+
+State Simulation::state() const {
+  State s;
+  s.steps = lat_.steps();
+  s.t_star = t_star_;
+  s.X = X_;
+  s.populations.assign(lat_.state(), lat_.state() + lat_.state_size());
+  return s;
+}
+
+void Simulation::restore(const State& s) {
+  if (s.X.cols() != X_.cols()) throw std::invalid_argument("checkpoint has " + std::to_string(s.X.cols()) +
+                                                           " membrane nodes, this setup " + std::to_string(X_.cols()));
+  lat_.restore_state(s.populations.data(), s.populations.size(), s.steps);
+  X_ = s.X;
+  t_star_ = s.t_star;
+}
+
+}  // namespace rbcx::sim

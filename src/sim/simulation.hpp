@@ -9,6 +9,7 @@
 //   4. move the nodes, X += U dt                                      (explicit Euler, eq. 12)
 //   5. collide and stream with the force                              (seed eq. 1)
 #include <string>
+#include <vector>
 
 #include "coupling/ib.hpp"
 #include "lattice/lattice.hpp"
@@ -40,6 +41,16 @@ struct Diagnostics {
   double lattice_mass = 0;         // sum of rho over the box
 };
 
+// Everything a run needs to continue bit for bit: the lattice's raw populations and step count,
+// the node positions and the integrated t*. The rest (cell, moduli, units) follows from the
+// setup. The force field is not kept: each step spreads it afresh.
+struct State {
+  long steps = 0;
+  double t_star = 0;
+  membrane::Points X;
+  std::vector<double> populations;
+};
+
 // Wall-clock seconds spent in each part of the step, summed since construction.
 struct StepTimes {
   double membrane = 0, spread = 0, interpolate = 0, move = 0, lattice = 0;
@@ -67,6 +78,9 @@ class Simulation {
   // t* = integral of gammadot dt: the sum over steps, since a retune may change gammadot.
   double t_star() const { return t_star_; }
   const RunSetup& setup() const { return setup_; }
+  State state() const;
+  // Throws std::invalid_argument if the state does not fit this setup (other mesh or lattice).
+  void restore(const State& s);
   const LatticeUnits& units() const { return units_; }
   const membrane::Cell& cell() const { return cell_; }
   const membrane::Points& positions() const { return X_; }  // lattice coordinates
