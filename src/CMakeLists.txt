@@ -50,6 +50,7 @@ add_library(rbcx_sim STATIC
   sim/diagnostics.cpp
   sim/regime.cpp
   sim/slice.cpp
+  sim/watchdog.cpp
   sim/simulation.cpp)
 target_include_directories(rbcx_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rbcx_sim PUBLIC rbcx_coupling)

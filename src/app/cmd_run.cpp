@@ -15,10 +15,15 @@
 
 #include "app/commands.hpp"
 #include "app/run_output.hpp"
+#include "app/results_view.hpp"
 #include "io/checkpoint.hpp"
+#include "io/results_reader.hpp"
+#include "render/png.hpp"
+#include "render/renderer.hpp"
 #include "scene/scene.hpp"
 #include "sim/regime.hpp"
 #include "sim/simulation.hpp"
+#include "sim/watchdog.hpp"
 
 namespace rbcx::app {
 
@@ -117,19 +122,19 @@ int cmd_run(int argc, char** argv) {
   std::unique_ptr<RunOutput> output = resuming ? std::make_unique<RunOutput>(h5, sc, run, resume.samples, resume.snapshots)
                                                : std::make_unique<RunOutput>(h5, sc, run);
   RunOutput& results = *output;
-  auto checkpoint = [&] {
+  auto checkpoint_of = [&](const sim::State& st, long samples, long snapshots) {
     io::Checkpoint c;
     c.scene_toml = scene::to_toml(sc);
     c.rbcx_version = RBCX_VERSION;
-    const sim::State st = run.state();
     c.steps = st.steps;
     c.t_star = st.t_star;
     c.positions = st.X;
     c.populations = st.populations;
-    c.samples = results.samples();
-    c.snapshots = results.snapshots();
+    c.samples = samples;
+    c.snapshots = snapshots;
     io::write_checkpoint(out + "/checkpoint.h5", c);
   };
+  auto checkpoint = [&] { checkpoint_of(run.state(), results.samples(), results.snapshots()); };
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -157,18 +162,36 @@ int cmd_run(int argc, char** argv) {
   const double t_stop = until > 0 ? std::min(until, sc.t_end) : sc.t_end;
   int last_decile = 0;
   std::string stopped;
+  bool failed = false;
+  // The last state the watchdog passed at a snapshot, kept to be the checkpoint if a later check
+  // fails (a copy of the lattice: the memory of a second one, once per snapshot).
+  sim::State last_good;
+  long good_samples = 0, good_snapshots = 0;
+  auto keep_good = [&] {
+    last_good = run.state();
+    good_samples = results.samples();
+    good_snapshots = results.snapshots();
+  };
+  if (!resuming || results.snapshots() > 0) keep_good();
   while (run.t_star() < t_stop - 1e-12) {
     const double t_out = std::min(t_stop, next_output * sc.output_every);
     // Step to the next output time, watching for a signal and for a blow-up.
     const long target = static_cast<long>(std::ceil(t_out * u.steps_per_tstar - 1e-9));
-    while (run.steps() < target && !stop_signal) run.step();
+    try {
+      while (run.steps() < target && !stop_signal) run.step();
+    } catch (const sim::Instability& e) {
+      stopped = sim::alarm_of(run, e).message();
+      failed = true;
+      break;
+    }
     if (stop_signal) {
       stopped = stop_signal == SIGINT ? "interrupted (Ctrl-C)" : "terminated (SIGTERM)";
       break;
     }
-    if (!run.positions().allFinite()) {
-      stopped = "stopped: a membrane node position became non-finite at step " + std::to_string(run.steps()) +
-                " (numerical instability); lower flow.Re or use flow.Re = \"auto\" (see rbcx check)";
+    // The watchdog at every output: a failed check stops the run with the reason.
+    if (const auto alarm = sim::inspect(run)) {
+      stopped = alarm->message();
+      failed = true;
       break;
     }
     // --until may stop between outputs: no sample there, only the checkpoint.
@@ -177,6 +200,7 @@ int cmd_run(int argc, char** argv) {
     results.sample(run, snap);
     if (snap) ++next_snapshot;
     ++next_output;
+    if (snap) keep_good();
     if (snap && std::chrono::duration<double>(clock::now() - last_checkpoint).count() > checkpoint_every_seconds) {
       checkpoint();
       last_checkpoint = clock::now();
@@ -201,9 +225,25 @@ int cmd_run(int argc, char** argv) {
   }
   const double wall = std::chrono::duration<double>(clock::now() - t0).count();
   results.progress(run);
-  // The state to continue from, whatever ended the run (a blow-up keeps the last good one).
-  if (run.positions().allFinite()) checkpoint();
+  // The state to continue from, whatever ended the run; after a failed check, the last good one.
+  if (!failed)
+    checkpoint();
+  else if (last_good.populations.size())
+    checkpoint_of(last_good, good_samples, good_snapshots);
   const sim::Regime regime = results.finish();
+  if (failed) {
+    // And a picture of the last good snapshot, to see what went wrong where.
+    try {
+      const io::ResultsReader r(h5);
+      if (!r.snapshot_times().empty()) {
+        FigureSpec f;
+        render::Renderer renderer;
+        render::write_png(out + "/last_good.png", renderer.render(figure_frame({&r}, f)), render::png_small);
+      }
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "rbcx run: no final frame (%s)\n", e.what());
+    }
+  }
   if (tty) std::printf("\n");
   if (!stopped.empty()) {
     std::fprintf(stderr, "rbcx run: %s at t* = %.4g; results so far are in %s%s\n", stopped.c_str(), run.t_star(),

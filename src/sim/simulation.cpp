@@ -6,6 +6,11 @@
 
 namespace rbcx::sim {
 
+Instability::Instability(long s, int n, double v)
+    : std::runtime_error("node " + std::to_string(n) + " moved " + std::to_string(v) + " lattice spacings in step " +
+                         std::to_string(s) + " (numerical instability)"),
+      step(s), node(n), speed(v) {}
+
 namespace {
 membrane::Cell build_cell(const RunSetup& s) {
   membrane::CellSpec spec = s.cell;
@@ -59,6 +64,11 @@ void Simulation::step() {
   spreader_.spread(X_, F_, lat_);
   const auto t2 = clock::now();
   coupling::interpolate(lat_, X_, setup_.kernel, U_);
+  // A node faster than a lattice spacing per step (or not finite) means the explicit coupling
+  // has blown up; stop before it spreads into the state.
+  Eigen::Index worst = 0;
+  const double umax = U_.cols() ? U_.colwise().lpNorm<Eigen::Infinity>().maxCoeff(&worst) : 0.0;
+  if (!(umax <= 1.0)) throw Instability(lat_.steps(), static_cast<int>(worst), umax);
   const auto t3 = clock::now();
   X_ += U_;
   const auto t4 = clock::now();

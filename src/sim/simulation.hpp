@@ -8,6 +8,7 @@
 //      (the Guo velocity u = (sum c f + F/2)/rho, the same the collision will use)  (eq. 11)
 //   4. move the nodes, X += U dt                                      (explicit Euler, eq. 12)
 //   5. collide and stream with the force                              (seed eq. 1)
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,16 @@
 #include "sim/units.hpp"
 
 namespace rbcx::sim {
+
+// Thrown by Simulation::step when a node velocity is not finite or above one lattice spacing
+// per step: the coupling has blown up, and going on would spread garbage (or nothing) into the
+// fluid. The state is left as it was before the node update.
+struct Instability : std::runtime_error {
+  Instability(long step, int node, double speed);
+  long step;
+  int node;
+  double speed;
+};
 
 struct RunSetup {
   Dimensionless flow;
@@ -84,6 +95,7 @@ class Simulation {
   const LatticeUnits& units() const { return units_; }
   const membrane::Cell& cell() const { return cell_; }
   const membrane::Points& positions() const { return X_; }  // lattice coordinates
+  const membrane::Points& velocities() const { return U_; }  // of the last step, lattice units
   const lattice::Lattice<double>& lattice() const { return lat_; }
   Diagnostics diagnostics() const;
   const StepTimes& times() const { return times_; }

@@ -6,6 +6,7 @@
 
 #include "sim/cost.hpp"
 #include "sim/slice.hpp"
+#include "sim/watchdog.hpp"
 
 namespace rbcx::ui {
 
@@ -215,6 +216,7 @@ void Session::loop() {
   auto due_outputs = [&] {
     const double t = sim_->t_star();
     if (t < next_output * scene_.output_every - eps) return;
+    if (const auto alarm = sim::inspect(*sim_)) throw std::runtime_error(alarm->message());
     const bool snap = scene_.snapshot_every > 0 && t >= next_snapshot * scene_.snapshot_every - eps;
     if (opt_.hooks.sample) opt_.hooks.sample(*sim_, snap);
     next_snapshot += snap;
@@ -264,11 +266,12 @@ void Session::loop() {
         frames_.publish(std::move(f));
         break;
       }
-      sim_->step();
+      try {
+        sim_->step();
+      } catch (const sim::Instability& e) {
+        throw std::runtime_error(sim::alarm_of(*sim_, e).message());
+      }
       if (opt_.hooks.after_step) opt_.hooks.after_step(*sim_);
-      if (!sim_->positions().allFinite())
-        throw std::runtime_error("a membrane node position became non-finite at step " + std::to_string(sim_->steps()) +
-                                 " (numerical instability); lower flow.Re or use flow.Re = \"auto\"");
       due_outputs();
     }
   } catch (const std::exception& e) {

@@ -69,3 +69,22 @@ TEST(Cli, RunWritesResultsAndXdmf) {
   EXPECT_FALSE(fs::exists(dir / "results.h5.partial"));
   fs::remove_all(dir);
 }
+
+// An unstable scene (the explicit membrane coupling far above its bound) stops with the
+// watchdog's reason and the key to change, keeps the last good checkpoint and a picture of it,
+// and leaves a complete, readable results file.
+TEST(Cli, UnstableRunStopsWithTheReasonAndKeepsTheLastGoodState) {
+  const fs::path dir = fs::temp_directory_path() / "rbcx_cli_unstable";
+  fs::remove_all(dir);
+  const Result r = rbcx("run " + scenes + "validation_G0.2.toml --set cell.mesh_level=3 --set domain.box=6 "
+                        "--set flow.G=0.0002 --set flow.Re=0.1 --set run.t_end=1 --out " + dir.string());
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("watchdog: node speed check failed at step"));
+  EXPECT_THAT(r.out, HasSubstr("node "));
+  EXPECT_THAT(r.out, HasSubstr("Es dt/(mu dx) = 15 > 0.5): lower flow.Re or use flow.Re = \"auto\""));
+  EXPECT_TRUE(fs::exists(dir / "results.h5"));
+  EXPECT_TRUE(fs::exists(dir / "checkpoint.h5"));
+  EXPECT_TRUE(fs::exists(dir / "last_good.png"));
+  EXPECT_EQ(rbcx("render " + (dir / "results.h5").string() + " --view plot --size 320x240").code, 0);
+  fs::remove_all(dir);
+}
