@@ -42,6 +42,8 @@ rbcx_test(test_sim_validation validation
   sim/test_capsule_bending.cpp)
 
 set(RBCX_TEST_LIBS rbcx_scene)
+rbcx_test(test_stability stability
+  sim/test_stability.cpp)
 rbcx_test(test_scene_fast fast
   scene/test_scene.cpp)
 target_compile_definitions(test_scene_fast PRIVATE RBCX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

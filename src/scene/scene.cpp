@@ -55,7 +55,7 @@ std::string choice(const Scene& s, const toml::node& n, const std::string& key, 
 
 // The keys of every section, in the order they are documented.
 const std::map<std::string, std::vector<std::string>> known = {
-    {"cell", {"shape", "aspect", "law", "C", "bending", "mesh_level", "theta0_deg"}},
+    {"cell", {"shape", "aspect", "law", "C", "bending", "mesh_level", "theta0_deg", "y0"}},
     {"flow", {"G", "Re"}},
     {"domain", {"box", "resolution", "kernel", "collision", "tau"}},
     {"run", {"t_end", "output_every", "snapshot_every"}},
@@ -140,6 +140,7 @@ Scene parse(const std::string& text, const std::string& source, const std::vecto
     s.mesh_level = static_cast<int>(*v);
   }
   if (auto n = get("cell", "theta0_deg")) s.theta0_deg = number(s, *n, "cell.theta0_deg");
+  if (auto n = get("cell", "y0")) s.y0 = number(s, *n, "cell.y0");
   if (auto n = get("flow", "G")) s.G = positive(s, *n, "flow.G");
   if (auto n = get("flow", "Re")) {
     if (n->value<std::string>()) {
@@ -186,6 +187,11 @@ Scene parse(const std::string& text, const std::string& source, const std::vecto
     }
   }
 
+  // The cell must fit between the walls with a lattice spacing or two to spare.
+  if (auto n = get("cell", "y0"))
+    if (!(std::abs(s.y0) <= 0.5 * s.box - 1.5))
+      fail(s, *n, "cell.y0", "must keep the cell off the walls: |y0| <= box/2 - 1.5 = " + std::to_string(0.5 * s.box - 1.5) +
+                                 " (in R), got " + std::to_string(s.y0));
   // Resolution matched to the mesh: mean edge = one lattice spacing.
   if (s.resolution_match) {
     membrane::CellSpec c;
@@ -243,7 +249,8 @@ std::string to_toml(const Scene& s) {
                            {"C", s.C},
                            {"bending", s.bending},
                            {"mesh_level", s.mesh_level},
-                           {"theta0_deg", s.theta0_deg}}},
+                           {"theta0_deg", s.theta0_deg},
+                           {"y0", s.y0}}},
       {"flow", toml::table{{"G", s.G}, {"Re", s.Re}}},
       {"domain", toml::table{{"box", s.box},
                              {"resolution", s.resolution},
@@ -270,6 +277,7 @@ sim::RunSetup run_setup(const Scene& s) {
   r.cell.aspect = s.aspect;
   r.cell.level = s.mesh_level;
   r.cell.theta0_deg = s.theta0_deg;
+  r.y0 = s.y0 * s.resolution;
   r.law = s.law;
   r.C = s.C;
   r.elastic = sim::has(s.effects, sim::Effect::elasticity);

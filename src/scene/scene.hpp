@@ -3,7 +3,8 @@
 // Parsed once, validated, then immutable. Every key has a default; unknown keys are errors.
 //
 //   [cell]    shape = "biconcave" | "sphere" | "spheroid", aspect, law = "skalak" | "neo-hookean",
-//             C, bending (kappa / (Es R^2)), mesh_level, theta0_deg
+//             C, bending (kappa / (Es R^2)), mesh_level, theta0_deg, y0 (start off the centre
+//             plane towards the top wall, in R)
 //   [flow]    G, Re (a number or "auto")
 //   [domain]  box (edge in R), resolution (R in lattice units, or "match": mean mesh edge = 1),
 //             kernel = "2-point" | "3-point" | "4-point", collision = "bgk" | "trt", tau
@@ -27,6 +28,7 @@ struct Scene {
   double bending = 0.0;
   int mesh_level = 4;
   double theta0_deg = 45.0;
+  double y0 = 0.0;  // the cell's start above the centre plane, in R (a cell near a wall)
   // [flow]
   double G = 0.2;
   bool Re_auto = true;

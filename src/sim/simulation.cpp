@@ -46,9 +46,9 @@ Simulation::Simulation(const RunSetup& s)
       lat_(lattice_params(s, units_)),
       spreader_(s.kernel) {
   lat_.init_shear();
-  // The cell sits at the box centre, which is where u = gammadot y is zero.
+  // The cell sits at the box centre, where u = gammadot y is zero (or y0 above it).
   const double c = 0.5 * (units_.n - 1);
-  X_ = cell_.mesh.nodes.colwise() + Eigen::Vector3d(c, c, c);
+  X_ = cell_.mesh.nodes.colwise() + Eigen::Vector3d(c, c + s.y0, c);
   V0_ = membrane::volume(cell_.mesh.nodes, cell_.mesh.triangles);
   A0_ = membrane::area(cell_.mesh.nodes, cell_.mesh.triangles);
 }
@@ -90,7 +90,7 @@ void Simulation::retune(const RunSetup& s) {
   const RunSetup& o = setup_;
   const bool same_geometry = s.flow.radius == o.flow.radius && s.flow.box == o.flow.box && s.flow.tau == o.flow.tau &&
                              s.cell.shape == o.cell.shape && s.cell.aspect == o.cell.aspect &&
-                             s.cell.level == o.cell.level && s.cell.theta0_deg == o.cell.theta0_deg &&
+                             s.cell.level == o.cell.level && s.cell.theta0_deg == o.cell.theta0_deg && s.y0 == o.y0 &&
                              s.kernel == o.kernel && s.collision == o.collision;
   if (!same_geometry)
     throw std::invalid_argument("this change needs a restart of the cell (mesh, shape, theta0, box, resolution, tau, "

@@ -37,6 +37,7 @@ struct RunSetup {
   std::string law = "skalak";
   double C = 1.0;
   bool elastic = true;  // the effect "elasticity"
+  double y0 = 0.0;      // start above the centre plane, lattice spacings
   coupling::Kernel kernel = coupling::Kernel::four_point;
   lattice::Collision collision = lattice::Collision::trt;
   int threads = 0;
