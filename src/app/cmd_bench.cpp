@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
+#include <future>
 #include <thread>
 #include <cstdlib>
 #include <cstring>
@@ -17,6 +18,7 @@
 #include "bench/render_bench.hpp"
 #include "bench/step_bench.hpp"
 #include "bench/stream.hpp"
+#include "membrane/shapes.hpp"
 #include "render/movie.hpp"
 #include "render/png.hpp"
 #include "render/renderer.hpp"
@@ -269,6 +271,20 @@ const char* play_usage =
     "writer thread) and piped to ffmpeg, alternately, N times each (default 2); reports solver\n"
     "steps/s of both and their ratio.\n";
 
+// A level-3 sphere, for the warm-up frames.
+view::Snapshot warm_up_snapshot() {
+  membrane::CellSpec c;
+  c.shape = membrane::Shape::sphere;
+  c.level = 3;
+  c.radius = 1.0;
+  const membrane::Cell cell = membrane::make_cell(c);
+  view::Snapshot s;
+  s.positions = s.reference = cell.mesh.nodes;
+  s.triangles = cell.mesh.triangles;
+  s.marker = cell.marker;
+  return s;
+}
+
 // Seconds of one session; `render` draws, encodes and pipes every frame. The frames are taken on
 // a thread of their own which, when rendering, yields to the solver as `rbcx play` does, so
 // the priority of this (the calling) thread never changes between runs.
@@ -280,33 +296,46 @@ double play_once(const std::string& scene, const std::vector<std::string>& sets,
   ui::Session s(scene, sets, o);
   const std::string dir = (std::filesystem::temp_directory_path() / "rbcx_bench_play").string();
   std::string error;
-  const auto t0 = std::chrono::steady_clock::now();
-  s.start();
+  // What a long recording pays per frame is the question, so the one-off start-up (llvmpipe
+  // compiling its shaders and pipeline variants on the first draws, ffmpeg and x264 starting) is
+  // done before the clock starts (a recording pays it once, at its start).
+  std::unique_ptr<render::Renderer> r;
+  std::unique_ptr<render::AsyncPngWriter> png;
+  std::unique_ptr<render::MovieWriter> movie;
+  auto draw = [&](const ui::Frame& f) {
+    view::ViewOptions vo;
+    vo.width = 1280 - 362;
+    vo.height = 720;
+    view::Frame fr = view::view_3d(f.snapshot, vo);
+    fr.width = 1280;
+    ui::PanelView pv;
+    return r->render(fr, [&] { ui::draw_panel(f, pv, 1280, 720); });
+  };
+  std::promise<void> ready;
   std::thread consumer([&] {
     try {
-      std::unique_ptr<render::Renderer> r;
-      std::unique_ptr<render::AsyncPngWriter> png;
-      std::unique_ptr<render::MovieWriter> movie;
       if (render) {
+        // As `rbcx play` does: the thread that draws yields to the solver, and what it starts
+        // (llvmpipe's threads, the PNG writer, ffmpeg) inherits that.
         yield_to_solver();
         std::filesystem::create_directories(dir);
         r = std::make_unique<render::Renderer>();
         png = std::make_unique<render::AsyncPngWriter>();
         movie = std::make_unique<render::MovieWriter>(dir + "/movie.mp4", 1280, 720, 10.0);
+        ui::Frame warm;
+        warm.snapshot = warm_up_snapshot();
+        for (int k = 0; k < 2; ++k) movie->add(draw(warm));
+        png->write(dir + "/warm.png", draw(warm));
+        png->flush();
       }
+      ready.set_value();
       ui::Frame f;
       long k = 0;
       while (s.next(f)) {
         if (!f.error.empty()) throw std::runtime_error(f.error);
         steps = f.steps;
         if (!render) continue;
-        view::ViewOptions vo;
-        vo.width = 1280 - 362;
-        vo.height = 720;
-        view::Frame fr = view::view_3d(f.snapshot, vo);
-        fr.width = 1280;
-        ui::PanelView pv;
-        render::Image img = r->render(fr, [&] { ui::draw_panel(f, pv, 1280, 720); });
+        render::Image img = draw(f);
         movie->add(img);
         png->write(dir + "/frame_" + std::to_string(k++) + ".png", std::move(img));
       }
@@ -316,8 +345,15 @@ double play_once(const std::string& scene, const std::vector<std::string>& sets,
       }
     } catch (const std::exception& e) {
       error = e.what();
+      try {
+        ready.set_value();
+      } catch (...) {
+      }
     }
   });
+  ready.get_future().wait();
+  const auto t0 = std::chrono::steady_clock::now();
+  s.start();
   consumer.join();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::filesystem::remove_all(dir);
