@@ -14,7 +14,9 @@ namespace rbcx::ui {
 std::string duration_text(double s) {
   char b[32];
   if (!std::isfinite(s)) return "-";
-  if (s < 90)
+  if (s < 10)
+    std::snprintf(b, sizeof b, "%.2g s", s);
+  else if (s < 90)
     std::snprintf(b, sizeof b, "%.0f s", s);
   else if (s < 5400)
     std::snprintf(b, sizeof b, "%.1f min", s / 60);
