@@ -18,7 +18,6 @@
 #include "bench/render_bench.hpp"
 #include "bench/step_bench.hpp"
 #include "bench/stream.hpp"
-#include "membrane/shapes.hpp"
 #include "render/movie.hpp"
 #include "render/png.hpp"
 #include "render/renderer.hpp"
@@ -271,20 +270,6 @@ const char* play_usage =
     "writer thread) and piped to ffmpeg, alternately, N times each (default 2); reports solver\n"
     "steps/s of both and their ratio.\n";
 
-// A level-3 sphere, for the warm-up frames.
-view::Snapshot warm_up_snapshot() {
-  membrane::CellSpec c;
-  c.shape = membrane::Shape::sphere;
-  c.level = 3;
-  c.radius = 1.0;
-  const membrane::Cell cell = membrane::make_cell(c);
-  view::Snapshot s;
-  s.positions = s.reference = cell.mesh.nodes;
-  s.triangles = cell.mesh.triangles;
-  s.marker = cell.marker;
-  return s;
-}
-
 // Seconds of one session; `render` draws, encodes and pipes every frame. The frames are taken on
 // a thread of their own which, when rendering, yields to the solver as `rbcx play` does, so
 // the priority of this (the calling) thread never changes between runs.
@@ -323,7 +308,7 @@ double play_once(const std::string& scene, const std::vector<std::string>& sets,
         png = std::make_unique<render::AsyncPngWriter>();
         movie = std::make_unique<render::MovieWriter>(dir + "/movie.mp4", 1280, 720, 10.0);
         ui::Frame warm;
-        warm.snapshot = warm_up_snapshot();
+        warm.snapshot = perf::bench_snapshot();
         for (int k = 0; k < 2; ++k) movie->add(draw(warm));
         png->write(dir + "/warm.png", draw(warm));
         png->flush();

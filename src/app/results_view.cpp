@@ -18,19 +18,16 @@ view::Snapshot load_snapshot(const io::ResultsReader& r, std::size_t k) {
   const int n = r.nodes();
   const std::vector<double> x = r.positions(k);
   s.positions = Eigen::Map<const Eigen::Matrix3Xd>(x.data(), 3, n);
-  s.reference.resize(3, n);
-  {
-    // The reference mesh is stored once; read it through a one-off snapshot-shaped view.
-    const std::vector<double> ref = r.reference();
-    s.reference = Eigen::Map<const Eigen::Matrix3Xd>(ref.data(), 3, n);
-  }
+  s.reference = Eigen::Map<const Eigen::Matrix3Xd>(r.reference().data(), 3, n);
   s.triangles = r.triangles();
   const double marker = r.has_attribute("marker_node") ? r.attribute("marker_node") : -1.0;
   s.marker = marker >= 0 && marker < n ? static_cast<int>(marker) : -1;
   const double R = r.attribute("R_lattice");
   s.box = R > 0 ? r.lattice_edge() / R : 10.0;
   // Diagnostics at the snapshot's time: the series row with the nearest t*.
-  const std::vector<double> t = r.series("t_star"), d = r.series("D_xy"), th = r.series("theta_deg");
+  const std::vector<double>& t = r.series("t_star");
+  const std::vector<double>& d = r.series("D_xy");
+  const std::vector<double>& th = r.series("theta_deg");
   std::size_t best = 0;
   for (std::size_t i = 0; i < t.size() && i < d.size() && i < th.size(); ++i)
     if (std::abs(t[i] - s.t_star) < std::abs(t[best] - s.t_star)) best = i;

@@ -14,10 +14,11 @@ namespace rbcx::perf {
 namespace {
 using clock = std::chrono::steady_clock;
 double ms_since(clock::time_point t0) { return std::chrono::duration<double, std::milli>(clock::now() - t0).count(); }
+}  // namespace
 
 // A level-4 biconcave cell at 30 degrees in a shear flow with a vortex where the cell is
 // (tank-treading-like), on the 111 x 111 slice of a matched level-4 box.
-view::Snapshot test_snapshot() {
+view::Snapshot bench_snapshot() {
   membrane::CellSpec c;
   c.level = 4;
   c.radius = 1.0;
@@ -41,13 +42,12 @@ view::Snapshot test_snapshot() {
     }
   return s;
 }
-}  // namespace
 
 RenderBenchResult bench_render(int width, int height, double seconds) {
   RenderBenchResult r;
   r.width = width;
   r.height = height;
-  const view::Snapshot s = test_snapshot();
+  const view::Snapshot s = bench_snapshot();
   r.nodes = static_cast<int>(s.positions.cols());
   view::ViewOptions o;
   o.width = width;

@@ -3,6 +3,8 @@
 // draw lists (view layer), drawing + read-back (GL), and PNG encoding at the fast and the default
 // zlib level; against an empty frame (clear and read-back only) measured in the same run, and
 // against the goal of 10 frames per second.
+#include "view/snapshot.hpp"
+
 namespace rbcx::perf {
 
 struct RenderBenchResult {
@@ -15,5 +17,9 @@ struct RenderBenchResult {
 };
 
 RenderBenchResult bench_render(int width, int height, double seconds);
+
+// The benchmark's frame content: a level-4 biconcave cell at 30 deg with a vortex-like flow slice
+// (also what warms the renderer up before `rbcx bench play` starts its clock).
+view::Snapshot bench_snapshot();
 
 }  // namespace rbcx::perf

@@ -113,18 +113,21 @@ int ResultsReader::lattice_edge() const {
   return shape[0];
 }
 
-std::vector<double> ResultsReader::reference() const {
+const std::vector<double>& ResultsReader::reference() const {
+  if (!reference_.empty()) return reference_;
   std::vector<double> v(3 * static_cast<std::size_t>(nodes_));
   hid_t d = H5Dopen2(file_, "/mesh/reference", H5P_DEFAULT);
   const herr_t e = H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
   H5Dclose(d);
   if (e < 0) fail("cannot read /mesh/reference");
-  return v;
+  reference_ = std::move(v);
+  return reference_;
 }
 
 bool ResultsReader::has(const std::string& dataset) const { return !dims_of(file_, dataset.c_str()).empty(); }
 
-std::vector<double> ResultsReader::series(const std::string& name) const {
+const std::vector<double>& ResultsReader::series(const std::string& name) const {
+  if (const auto it = series_.find(name); it != series_.end()) return it->second;
   const std::string full = "/timeseries/" + name;
   const std::vector<hsize_t> n = dims_of(file_, full.c_str());
   if (n.size() != 1) fail("no time series " + full);
@@ -133,7 +136,7 @@ std::vector<double> ResultsReader::series(const std::string& name) const {
   const herr_t e = n[0] ? H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) : 0;
   H5Dclose(d);
   if (e < 0) fail("cannot read " + full);
-  return v;
+  return series_[name] = std::move(v);
 }
 
 // Row k of a dataset whose first dimension counts snapshots; `row` values per snapshot.

@@ -5,6 +5,7 @@
 #include <hdf5.h>
 
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -25,10 +26,11 @@ class ResultsReader {
   bool has(const std::string& dataset) const;
 
   // /timeseries/NAME, e.g. "t_star", "D_xy", "theta_deg".
-  std::vector<double> series(const std::string& name) const;
+  // Read once and kept: renderers ask for the same series for every frame.
+  const std::vector<double>& series(const std::string& name) const;
   const std::vector<std::array<int, 3>>& triangles() const { return triangles_; }
   int nodes() const { return nodes_; }
-  std::vector<double> reference() const;  // /mesh/reference, Nn x 3
+  const std::vector<double>& reference() const;  // /mesh/reference, Nn x 3 (read once)
 
   // Snapshots: times, then positions (Nn x 3, in R about the box centre) of snapshot k.
   const std::vector<double>& snapshot_times() const { return times_; }
@@ -54,6 +56,8 @@ class ResultsReader {
   std::vector<double> times_;
   int nodes_ = 0, slice_nx_ = 0, slice_ny_ = 0;
   double slice_x0_ = 0, slice_dx_ = 0;
+  mutable std::map<std::string, std::vector<double>> series_;
+  mutable std::vector<double> reference_;
 };
 
 }  // namespace rbcx::io

@@ -108,6 +108,7 @@ void Session::apply(const Command& c) {
   }
   const auto saved = overrides_;
   const auto saved_disabled = disabled_;
+  const scene::Scene saved_scene = scene_;
   bool needs_restart = false;
   std::string what;
   switch (c.kind) {
@@ -148,7 +149,7 @@ void Session::apply(const Command& c) {
     // A change the scene or the solver refuses leaves everything as it was, and says why.
     overrides_ = saved;
     disabled_ = saved_disabled;
-    scene_ = scene::load(path_, override_list());
+    scene_ = saved_scene;
     note("refused: " + std::string(e.what()));
   }
 }
