@@ -75,13 +75,23 @@ target_link_libraries(rbcx_io PUBLIC rbcx_membrane ${HDF5_C_LIBRARIES})
 target_compile_definitions(rbcx_io PUBLIC ${HDF5_C_DEFINITIONS})
 rbcx_target_defaults(rbcx_io)
 
+# Studies: the cost model's fit, Pareto fronts, published values to compare with. Eigen only.
+add_library(rbcx_study STATIC
+  study/cost_fit.cpp
+  study/pareto.cpp
+  study/published.cpp)
+target_include_directories(rbcx_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rbcx_study PUBLIC Eigen3::Eigen)
+rbcx_target_defaults(rbcx_study)
+
 # The view layer: snapshots to draw lists (frames), no GL. Eigen only.
 add_library(rbcx_view STATIC
   view/camera.cpp
   view/colour.cpp
   view/section.cpp
   view/streamlines.cpp
-  view/views.cpp)
+  view/views.cpp
+  view/chart.cpp)
 target_include_directories(rbcx_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rbcx_view PUBLIC Eigen3::Eigen)
 rbcx_target_defaults(rbcx_view)
@@ -134,7 +144,10 @@ add_executable(rbcx
   app/cmd_render.cpp
   app/results_view.cpp
   app/run_output.cpp
-  app/cmd_play.cpp)
+  app/cmd_play.cpp
+  app/cmd_study.cpp
+  app/child_process.cpp
+  app/cost_model_file.cpp)
 target_compile_definitions(rbcx PRIVATE RBCX_VERSION="${PROJECT_VERSION}" RBCX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(rbcx PRIVATE rbcx_perf rbcx_scene rbcx_io rbcx_render rbcx_ui)
+target_link_libraries(rbcx PRIVATE rbcx_perf rbcx_scene rbcx_io rbcx_render rbcx_ui rbcx_study tomlplusplus::tomlplusplus)
 rbcx_target_defaults(rbcx)

@@ -2,7 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # rbcx_test(name LABEL files...): one executable per test file group, its tests labelled so
-# `ctest -L fast` / `-L validation` / `-L threads` (the threaded ones, also run under TSan) select them.
+# `ctest -L fast` / `-L validation` / `-L threads` (the threaded ones, also run under TSan) select them;
+# `-L long` are the on-demand cases that CI leaves out.
 function(rbcx_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main GTest::gmock ${RBCX_TEST_LIBS})
@@ -41,9 +42,26 @@ rbcx_test(test_sim_validation validation
   sim/test_capsule_neohookean.cpp
   sim/test_capsule_bending.cpp)
 
+set(RBCX_TEST_LIBS rbcx_study rbcx_view rbcx_sim)
+rbcx_test(test_study_fast fast
+  study/test_study.cpp)
+
+# The cost model against measured times: alone on the machine (RUN_SERIAL), one thread.
+add_executable(test_cost_model study/test_cost_model.cpp)
+target_link_libraries(test_cost_model PRIVATE GTest::gtest_main rbcx_scene rbcx_study)
+rbcx_target_defaults(test_cost_model)
+gtest_discover_tests(test_cost_model PROPERTIES LABELS validation RUN_SERIAL TRUE ENVIRONMENT OMP_NUM_THREADS=1
+                     DISCOVERY_TIMEOUT 60)
+
 set(RBCX_TEST_LIBS rbcx_scene)
+rbcx_test(test_rbc_validation validation
+  sim/test_rbc_validation.cpp
+  sim/test_jeffery.cpp)
 rbcx_test(test_stability stability
   sim/test_stability.cpp)
+# Long cases, on demand only (`ctest -L long`; scripts/test leaves them out).
+rbcx_test(test_stability_long long
+  sim/test_stability_long.cpp)
 rbcx_test(test_scene_fast fast
   scene/test_scene.cpp)
 target_compile_definitions(test_scene_fast PRIVATE RBCX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/cost_model_file.hpp"
 #include "membrane/shapes.hpp"
 #include "scene/scene.hpp"
 #include "sim/cost.hpp"
@@ -16,11 +17,13 @@ namespace rbcx::app {
 
 namespace {
 const char* check_usage =
-    "usage: rbcx check SCENE [--set section.key=value]...\n"
+    "usage: rbcx check SCENE [--set section.key=value]... [--cost-model FILE]\n"
     "Prints the lattice parameters the scene derives (tau, shear rate, membrane modulus, wall Mach\n"
     "number, steps), the explicit-coupling stability number, the expected run time, and a warning\n"
     "naming the key to change for every input outside the method's validity. Exit 0 when the\n"
-    "scene is valid (warnings included), 1 when it cannot run.\n";
+    "scene is valid (warnings included), 1 when it cannot run.\n"
+    "  --cost-model FILE   predict the run time with the model `rbcx study cost` fitted and wrote\n"
+    "                      (DIR/cost_model.toml) instead of the built-in one\n";
 }  // namespace
 
 // Parses "SCENE [--set k=v]..." shared by check and run.
@@ -59,7 +62,17 @@ int cmd_check(int argc, char** argv) {
     std::fprintf(stderr, "rbcx check: %s\n", e.what());
     return 1;
   }
-  if (a < argc) throw UsageError{"check", std::string("unknown option '") + argv[a] + "'"};
+  sim::CostModel model = sim::default_cost_model;
+  std::string model_source = "built-in cost model, sim/cost.hpp";
+  for (; a < argc; ++a) {
+    const std::string arg = argv[a];
+    if (arg == "--cost-model" && a + 1 < argc) {
+      model_source = argv[++a];
+      model = read_cost_model(model_source);  // throws naming the file and key
+    } else {
+      throw UsageError{"check", "unknown option '" + arg + "' (options: --set, --cost-model FILE)"};
+    }
+  }
 
   const sim::RunSetup setup = scene::run_setup(s);
   const sim::LatticeUnits u = sim::derive(setup.flow);
@@ -69,7 +82,8 @@ int cmd_check(int argc, char** argv) {
   const membrane::MeshQuality q = membrane::quality(cell.mesh.nodes, cell.mesh.triangles);
   const double cells = std::pow(static_cast<double>(u.n), 3);
   const double steps = std::ceil(s.t_end * u.steps_per_tstar);
-  const double sec_step = sim::estimate_seconds_per_step(cells, cell.mesh.size());
+  const double sec_step =
+      model.seconds_per_step(cells, cell.mesh.size(), sim::kernel_points(coupling::width(setup.kernel)));
 
   std::printf("scene %s\n", s.source.c_str());
   std::printf("  cell      %s, %s law C = %g, bending %g, level %d (%d nodes), theta0 %g deg\n", s.shape.c_str(),
@@ -84,8 +98,8 @@ int cmd_check(int argc, char** argv) {
   std::printf("  coupling  Es dt/(mu dx) = %.3g (explicit membrane coupling; stable below ~%g)\n", u.membrane_stability,
               scene::max_membrane_stability);
   std::printf("  steps     %.0f per t*, %.0f to t_end = %g\n", u.steps_per_tstar, steps, s.t_end);
-  std::printf("  cost      ~%.3g ms per step, ~%.3g s per t*, ~%.3g min to t_end (cost model in sim/cost.hpp)\n",
-              sec_step * 1e3, sec_step * u.steps_per_tstar, sec_step * steps / 60.0);
+  std::printf("  cost      ~%.3g ms per step, ~%.3g s per t*, ~%.3g min to t_end (%s)\n", sec_step * 1e3,
+              sec_step * u.steps_per_tstar, sec_step * steps / 60.0, model_source.c_str());
   std::string effects;
   for (const sim::EffectInfo& e : sim::effect_table)
     if (sim::has(s.effects, e.effect)) effects += std::string(effects.empty() ? "" : ", ") + e.name;
@@ -94,7 +108,7 @@ int cmd_check(int argc, char** argv) {
   // Validity: each warning names the key to change and a value that would do.
   std::vector<std::string> warn = s.warnings;
   char buf[512];
-  if (u.membrane_stability > scene::max_membrane_stability) {
+  if (u.membrane_stability > scene::max_membrane_stability * (1 + 1e-9)) {  // "auto" Re sits on it
     std::snprintf(buf, sizeof buf,
                   "flow.Re = %g makes Es dt/(mu dx) = %.3g > %g: the explicit membrane update may blow up; "
                   "use flow.Re <= %.3g or flow.Re = \"auto\" (costs %.3g x the steps)",
@@ -128,6 +142,23 @@ int cmd_check(int argc, char** argv) {
                   "use domain.resolution >= 8 (with cell.mesh_level >= 3) for quantitative results",
                   s.resolution, 100.0 * 0.5 / s.resolution);
     warn.push_back(buf);
+  }
+  // Area: the membrane's small-strain area modulus Ks (Skalak Es (1 + 2C)/3, neo-Hookean Es;
+  // reference notes 0) plus the global penalty bounds the area change under the flow's load
+  // mu gammadot R = G Es to about 1.7 G Es / Ks (measured at G = 2.3 with kS = 100-2000 Es).
+  // RBC membranes keep their area to a few percent at most (Ks/Gs ~ 1e4, reference notes 5);
+  // for capsules (sphere, spheroid) the area change is the law's own business.
+  if (s.shape == "biconcave" && sim::has(s.effects, sim::Effect::elasticity)) {
+    const double ks = (s.law == "skalak" ? (1.0 + 2.0 * s.C) / 3.0 : 1.0) + setup.area_modulus;
+    const double expected = 1.7 * s.G / ks;
+    if (expected > 0.02) {
+      const double suggest = std::ceil(170.0 * s.G);
+      std::snprintf(buf, sizeof buf,
+                    "the membrane's area may change by ~%.0f%% (area modulus %.3g Es at G = %g): set "
+                    "cell.area_modulus = %g for ~1%% (costs %.3g x the steps) or raise cell.C",
+                    100.0 * expected, ks, s.G, suggest, sim::area_stiffness(suggest, s.resolution));
+      warn.push_back(buf);
+    }
   }
   for (const std::string& w : warn) std::printf("warning: %s\n", w.c_str());
   if (warn.empty()) std::printf("ok: inside the method's validity\n");

@@ -24,6 +24,8 @@ constexpr Command commands[] = {
      rbcx::app::cmd_play},
     {"render", "figures, frames and movies from results: `rbcx render DIR/results.h5 --view 3d|profile|montage|plot`",
      rbcx::app::cmd_render},
+    {"study", "what accuracy costs: `rbcx study cost SCENE [--levels 2,3,4] [--kernels 2,4]` -> table, chart, cost model",
+     rbcx::app::cmd_study},
     {"bench", "measure speed: `rbcx bench lattice` (MLUPS and memory roofline)", rbcx::app::cmd_bench},
 };
 

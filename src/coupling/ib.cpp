@@ -40,10 +40,17 @@ void Spreader<T>::spread(const Points& X, const Points& F, lattice::Lattice<T>& 
   const Eigen::Index nodes = X.cols();
   if (nodes == 0) {
     hi_[0] = hi_[1] = hi_[2] = -1;
+    lat.set_force_rows(0, -1, 0, -1);  // no force anywhere
     return;
   }
   const int n = width(kernel_);
-  std::vector<Stencil3> st(static_cast<std::size_t>(nodes));
+  // Scratch kept between calls: a fresh allocation of this size each step is a fresh mmap whose
+  // pages the kernel zeroes (measured: 7% of a level-4 step).
+  // (The parallel loops below see these through plain references, so every OpenMP thread uses
+  // the calling thread's buffers, not its own thread_local copies.)
+  thread_local std::vector<Stencil3> st_scratch;
+  std::vector<Stencil3>& st = st_scratch;
+  st.resize(static_cast<std::size_t>(nodes));
   for (Eigen::Index i = 0; i < nodes; ++i) st[i] = stencil3(kernel_, X, i);
   for (int a = 0; a < 3; ++a) {
     lo_[a] = st[0].s[a].i0;
@@ -63,20 +70,26 @@ void Spreader<T>::spread(const Points& X, const Points& F, lattice::Lattice<T>& 
       const Stencil3& s3 = st[i];
       const int c = zu - s3.s[2].i0;
       if (c < 0 || c >= n) continue;
+      const double f0 = F(0, i), f1 = F(1, i), f2 = F(2, i);
+      const int x0 = s3.s[0].i0;
+      const bool no_wrap = x0 >= 0 && x0 + n <= p.nx;  // all but stencils across the x boundary
       for (int b = 0; b < n; ++b) {
         const int y = cell_y(s3.s[1].i0 + b);
         if (y < 0 || y >= p.ny) continue;
         const double wyz = s3.s[1].w[b] * s3.s[2].w[c];
+        const std::size_t row = lat.index(0, y, z);
         for (int a = 0; a < n; ++a) {
           const double wt = s3.s[0].w[a] * wyz;
-          const std::size_t cell = lat.index(wrap(s3.s[0].i0 + a, p.nx), y, z);
-          fx[cell] += T(wt * F(0, i));
-          fy[cell] += T(wt * F(1, i));
-          fz[cell] += T(wt * F(2, i));
+          const std::size_t cell = row + static_cast<std::size_t>(no_wrap ? x0 + a : wrap(x0 + a, p.nx));
+          fx[cell] += T(wt * f0);
+          fy[cell] += T(wt * f1);
+          fz[cell] += T(wt * f2);
         }
       }
     }
   }
+  // Outside the block the force is zero: those rows take the lattice's unforced update.
+  lat.set_force_rows(lo_[1], hi_[1], lo_[2], hi_[2]);
 }
 
 template <class T>
@@ -92,35 +105,61 @@ void interpolate(const lattice::Lattice<T>& lat, const Points& X, Kernel k, Poin
     b0[a] = static_cast<int>(std::floor(lo[a] - s)) + 1;
     bn[a] = static_cast<int>(std::floor(hi[a] + s)) - b0[a] + 1;
   }
-  std::vector<double> u(3 * static_cast<std::size_t>(bn[0]) * bn[1] * bn[2], 0.0);
-  auto at = [&](int a, int b, int c) { return 3 * (static_cast<std::size_t>(a) + bn[0] * (static_cast<std::size_t>(b) + static_cast<std::size_t>(bn[1]) * c)); };
-#pragma omp parallel for collapse(2) schedule(static)
-  for (int c = 0; c < bn[2]; ++c)
+  const std::size_t block = static_cast<std::size_t>(bn[0]) * bn[1] * bn[2];
+  // Scratch kept between calls (see spread): velocities where needed, and which cells are.
+  thread_local std::vector<double> u_scratch;
+  thread_local std::vector<unsigned char> need_scratch;
+  std::vector<double>& u = u_scratch;
+  std::vector<unsigned char>& need = need_scratch;
+  u.resize(3 * block);
+  need.assign(block, 0);
+  auto cell_of = [&](int a, int b, int c) { return static_cast<std::size_t>(a) + bn[0] * (static_cast<std::size_t>(b) + static_cast<std::size_t>(bn[1]) * c); };
+  auto at = [&](int a, int b, int c) { return 3 * cell_of(a, b, c); };
+  const int n = width(k);
+  const Eigen::Index nodes = X.cols();
+  thread_local std::vector<Stencil3> st_scratch;
+  std::vector<Stencil3>& st = st_scratch;
+  st.resize(static_cast<std::size_t>(nodes));
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index i = 0; i < nodes; ++i) st[i] = stencil3(k, X, i);
+  // The fluid velocity only where a stencil reads it: the shell of cells within the kernel's
+  // reach of the membrane (at level 4 about a fifth of the cell's bounding block). Each thread
+  // owns whole z-planes of the block: it marks what the nodes need there, then evaluates it.
+#pragma omp parallel for schedule(static)
+  for (int c = 0; c < bn[2]; ++c) {
+    for (Eigen::Index i = 0; i < nodes; ++i) {
+      const Stencil3& s3 = st[i];
+      const int dc = b0[2] + c - s3.s[2].i0;
+      if (dc < 0 || dc >= n) continue;
+      for (int b = 0; b < n; ++b)
+        for (int a = 0; a < n; ++a) need[cell_of(s3.s[0].i0 + a - b0[0], s3.s[1].i0 + b - b0[1], c)] = 1;
+    }
+    const int z = wrap(b0[2] + c, p.nz);
     for (int b = 0; b < bn[1]; ++b) {
       const int y = p.walls ? b0[1] + b : wrap(b0[1] + b, p.ny);
       if (y < 0 || y >= p.ny) continue;
       for (int a = 0; a < bn[0]; ++a) {
-        const lattice::Macro m = lat.macro(wrap(b0[0] + a, p.nx), y, wrap(b0[2] + c, p.nz));
+        if (!need[cell_of(a, b, c)]) continue;
+        const lattice::Macro m = lat.macro(wrap(b0[0] + a, p.nx), y, z);
         double* v = &u[at(a, b, c)];
         v[0] = m.u[0];
         v[1] = m.u[1];
         v[2] = m.u[2];
       }
     }
-  const int n = width(k);
-  const Eigen::Index nodes = X.cols();
+  }
 #pragma omp parallel for schedule(static)
   for (Eigen::Index i = 0; i < nodes; ++i) {
-    const Stencil3 st = stencil3(k, X, i);
+    const Stencil3& s3 = st[i];
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     for (int c = 0; c < n; ++c)
       for (int b = 0; b < n; ++b) {
-        const int y = st.s[1].i0 + b;  // unwrapped, as the block is
+        const int y = s3.s[1].i0 + b;  // unwrapped, as the block is
         if (p.walls && (y < 0 || y >= p.ny)) continue;
-        const double wyz = st.s[1].w[b] * st.s[2].w[c];
+        const double wyz = s3.s[1].w[b] * s3.s[2].w[c];
         for (int a = 0; a < n; ++a) {
-          const double* v = &u[at(st.s[0].i0 + a - b0[0], y - b0[1], st.s[2].i0 + c - b0[2])];
-          const double wt = st.s[0].w[a] * wyz;
+          const double* v = &u[at(s3.s[0].i0 + a - b0[0], y - b0[1], s3.s[2].i0 + c - b0[2])];
+          const double wt = s3.s[0].w[a] * wyz;
           sum += wt * Eigen::Vector3d(v[0], v[1], v[2]);
         }
       }

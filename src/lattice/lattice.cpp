@@ -128,11 +128,25 @@ void Lattice<T>::set_uniform_force(double fx, double fy, double fz) {
     T* F = force(a);
     for (std::size_t k = 0; k < stored_; ++k) F[k] = T(v[a]);
   }
+  forced_rows_.clear();
 }
 
 template <class T>
 void Lattice<T>::clear_force() {
   std::memset(force_.get(), 0, 3 * stride_ * sizeof(T));
+  forced_rows_.clear();
+}
+
+template <class T>
+void Lattice<T>::set_force_rows(int y0, int y1, int z0, int z1) {
+  forced_rows_.assign(static_cast<std::size_t>(p_.ny) * p_.nz, 0);
+  if (z1 - z0 + 1 >= p_.nz) z0 = 0, z1 = p_.nz - 1;
+  y0 = std::max(y0, 0);
+  y1 = std::min(y1, p_.ny - 1);
+  for (int zu = z0; zu <= z1; ++zu) {
+    const int z = ((zu % p_.nz) + p_.nz) % p_.nz;
+    for (int y = y0; y <= y1; ++y) forced_rows_[static_cast<std::size_t>(y) + static_cast<std::size_t>(p_.ny) * z] = 1;
+  }
 }
 
 template <class T>
@@ -260,6 +274,7 @@ void Lattice<T>::step() {
   SweepArgs<T> a;
   a.f = f_.get();
   a.force = force_ ? force_.get() : nullptr;
+  a.forced_rows = forced_rows_.empty() ? nullptr : forced_rows_.data();
   a.stride = stride_;
   a.first = first_;
   a.pitch = pitch_;

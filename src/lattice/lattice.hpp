@@ -16,6 +16,7 @@
 #include <array>
 #include <cstddef>
 #include <memory>
+#include <vector>
 
 #include "lattice/d3q19.hpp"
 #include "lattice/params.hpp"
@@ -67,6 +68,11 @@ class Lattice {
   const T* force(int component) const;
   void set_uniform_force(double fx, double fy, double fz);
   void clear_force();
+  // Promise that the force is zero outside rows y in [y0, y1], z in [z0, z1] (z taken modulo
+  // nz, y clipped to the box): those rows then take the unforced update, which does not read
+  // the force arrays. The immersed boundary's force lives in the cell's block, a few percent of
+  // the box. Until the next call; set_uniform_force and clear_force reset it to every row.
+  void set_force_rows(int y0, int y1, int z0, int z1);
 
   void step();
   void run(long n) {
@@ -116,6 +122,7 @@ class Lattice {
   std::size_t stride_ = 0;  // elements between direction arrays (padded against cache aliasing)
   Buffer f_;                // 19 * stride_ shifted populations h_i = f_i - w_i
   Buffer force_;            // 3 * stride_ force density, or empty
+  std::vector<unsigned char> forced_rows_;  // per row: may carry force; empty = every row
   long steps_ = 0;
   int threads_ = 1;
 };

@@ -140,10 +140,18 @@ void sweep_impl(const SweepArgs<T>& a) {
       Fy = a.force + stride + here;
       Fz = a.force + 2 * stride + here;
     }
-    if (wall_row)
+    // A row the force field leaves at zero takes the unforced update: three arrays fewer to
+    // read (most of the box, when the force is a cell's).
+    if (HasForce && a.forced_rows && !a.forced_rows[row]) {
+      if (wall_row)
+        relax_row<T, Fm, false, true>(nx, src, dst, add_src, add_dst, nullptr, nullptr, nullptr, a.rates);
+      else
+        relax_row<T, Fm, false, false>(nx, src, dst, add_src, add_dst, nullptr, nullptr, nullptr, a.rates);
+    } else if (wall_row) {
       relax_row<T, Fm, HasForce, true>(nx, src, dst, add_src, add_dst, Fx, Fy, Fz, a.rates);
-    else
+    } else {
       relax_row<T, Fm, HasForce, false>(nx, src, dst, add_src, add_dst, Fx, Fy, Fz, a.rates);
+    }
     if constexpr (!Odd) {
       // Give out what the next odd step will stream across x: slot j of the edge cell that an
       // upwind neighbour beyond the boundary reads.

@@ -55,7 +55,7 @@ std::string choice(const Scene& s, const toml::node& n, const std::string& key, 
 
 // The keys of every section, in the order they are documented.
 const std::map<std::string, std::vector<std::string>> known = {
-    {"cell", {"shape", "aspect", "law", "C", "bending", "mesh_level", "theta0_deg", "y0"}},
+    {"cell", {"shape", "aspect", "law", "C", "bending", "area_modulus", "volume_modulus", "mesh_level", "theta0_deg", "y0"}},
     {"flow", {"G", "Re"}},
     {"domain", {"box", "resolution", "kernel", "collision", "tau"}},
     {"run", {"t_end", "output_every", "snapshot_every"}},
@@ -133,6 +133,17 @@ Scene parse(const std::string& text, const std::string& source, const std::vecto
     s.bending = number(s, *n, "cell.bending");
     if (!(s.bending >= 0.0)) fail(s, *n, "cell.bending", "must be >= 0 (kappa / (Es R^2)), got " + std::to_string(s.bending));
   }
+  if (auto n = get("cell", "area_modulus")) {
+    s.area_modulus = number(s, *n, "cell.area_modulus");
+    if (!(s.area_modulus >= 0.0) || !std::isfinite(s.area_modulus))
+      fail(s, *n, "cell.area_modulus", "must be >= 0 (kS / Es; 0: no area penalty), got " + std::to_string(s.area_modulus));
+  }
+  if (auto n = get("cell", "volume_modulus")) {
+    s.volume_modulus = number(s, *n, "cell.volume_modulus");
+    if (!(s.volume_modulus >= 0.0) || !std::isfinite(s.volume_modulus))
+      fail(s, *n, "cell.volume_modulus",
+           "must be >= 0 (kV R / Es; 0: no volume penalty), got " + std::to_string(s.volume_modulus));
+  }
   if (auto n = get("cell", "mesh_level")) {
     auto v = n->value<int64_t>();
     if (!v || *v < 0 || *v > membrane::max_level)
@@ -203,15 +214,20 @@ Scene parse(const std::string& text, const std::string& source, const std::vecto
     s.resolution = 1.0 / membrane::quality(cell.mesh.nodes, cell.mesh.triangles).mean_edge;
   }
   // "auto" Re: the largest Re up to the ceiling whose explicit membrane coupling stays within
-  // the bound Es dt / (mu dx) = Re nu / (G R) <= max_membrane_stability.
+  // the bound Es dt / (mu dx) = Re nu / (G R) <= max_membrane_stability (a global area penalty
+  // stiffens it, sim::area_stiffness).
   const double nu = (s.tau - 0.5) / 3.0;
-  if (s.Re_auto) s.Re = std::min(re_auto_ceiling, max_membrane_stability * s.G * s.resolution / nu);
+  if (s.Re_auto)
+    s.Re = std::min(re_auto_ceiling, max_membrane_stability * s.G * s.resolution / nu /
+                                         sim::area_stiffness(s.area_modulus, s.resolution));
 
   // Effects: derived from the content, then masked.
   using sim::Effect;
   sim::set(s.effects, Effect::shear);
   sim::set(s.effects, Effect::elasticity);
   sim::set(s.effects, Effect::bending, s.bending > 0.0);
+  sim::set(s.effects, Effect::area_constraint, s.area_modulus > 0.0);
+  sim::set(s.effects, Effect::volume_constraint, s.volume_modulus > 0.0);
   sim::set(s.effects, Effect::marker);
   // Slices go with snapshots: without snapshots there is nothing to store them in.
   sim::set(s.effects, Effect::flow_field, s.snapshot_every > 0.0);
@@ -221,6 +237,14 @@ Scene parse(const std::string& text, const std::string& source, const std::vecto
       throw SceneError(s.source + ": cell.bending = " + std::to_string(s.bending) +
                        " needs the effect \"bending\", which effects.disable turns off: set cell.bending = 0 or "
                        "remove \"bending\" from effects.disable");
+    if (e == Effect::area_constraint && s.area_modulus > 0.0)
+      throw SceneError(s.source + ": cell.area_modulus = " + std::to_string(s.area_modulus) +
+                       " needs the effect \"area_constraint\", which effects.disable turns off: set "
+                       "cell.area_modulus = 0 or remove \"area_constraint\" from effects.disable");
+    if (e == Effect::volume_constraint && s.volume_modulus > 0.0)
+      throw SceneError(s.source + ": cell.volume_modulus = " + std::to_string(s.volume_modulus) +
+                       " needs the effect \"volume_constraint\", which effects.disable turns off: set "
+                       "cell.volume_modulus = 0 or remove \"volume_constraint\" from effects.disable");
     if (e == Effect::shear)
       throw SceneError(s.source + ": flow.G = " + std::to_string(s.G) +
                        " needs the effect \"shear\", which effects.disable turns off; remove it from effects.disable");
@@ -248,6 +272,8 @@ std::string to_toml(const Scene& s) {
                            {"law", s.law},
                            {"C", s.C},
                            {"bending", s.bending},
+                           {"area_modulus", s.area_modulus},
+                           {"volume_modulus", s.volume_modulus},
                            {"mesh_level", s.mesh_level},
                            {"theta0_deg", s.theta0_deg},
                            {"y0", s.y0}}},
@@ -280,6 +306,9 @@ sim::RunSetup run_setup(const Scene& s) {
   r.y0 = s.y0 * s.resolution;
   r.law = s.law;
   r.C = s.C;
+  r.area_modulus = sim::has(s.effects, sim::Effect::area_constraint) ? s.area_modulus : 0.0;
+  r.volume_modulus = sim::has(s.effects, sim::Effect::volume_constraint) ? s.volume_modulus : 0.0;
+  r.flow.area_modulus = r.area_modulus;  // the coupling's stability number depends on it
   r.elastic = sim::has(s.effects, sim::Effect::elasticity);
   r.kernel = coupling::parse_kernel(s.kernel);
   r.collision = s.collision == "bgk" ? lattice::Collision::bgk : lattice::Collision::trt;

@@ -3,8 +3,9 @@
 // Parsed once, validated, then immutable. Every key has a default; unknown keys are errors.
 //
 //   [cell]    shape = "biconcave" | "sphere" | "spheroid", aspect, law = "skalak" | "neo-hookean",
-//             C, bending (kappa / (Es R^2)), mesh_level, theta0_deg, y0 (start off the centre
-//             plane towards the top wall, in R)
+//             C, bending (kappa / (Es R^2)), area_modulus (kS / Es, global area penalty),
+//             volume_modulus (kV R / Es, global volume penalty), mesh_level, theta0_deg,
+//             y0 (start off the centre plane towards the top wall, in R)
 //   [flow]    G, Re (a number or "auto")
 //   [domain]  box (edge in R), resolution (R in lattice units, or "match": mean mesh edge = 1),
 //             kernel = "2-point" | "3-point" | "4-point", collision = "bgk" | "trt", tau
@@ -26,6 +27,10 @@ struct Scene {
   std::string law = "skalak";
   double C = 10.0;  // the seed does not state C; 10 keeps RBC area changes to a few percent
   double bending = 0.0;
+  // Global penalties (reference notes 6.3), off by default as in the seed: E = kS dA^2 / (2 A0)
+  // with kS = area_modulus Es, and E = kV dV^2 / (2 V0) with kV = volume_modulus Es / R.
+  double area_modulus = 0.0;
+  double volume_modulus = 0.0;
   int mesh_level = 4;
   double theta0_deg = 45.0;
   double y0 = 0.0;  // the cell's start above the centre plane, in R (a cell near a wall)

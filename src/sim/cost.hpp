@@ -1,16 +1,25 @@
 #pragma once
-// First cost model of a coupled step, from measurements on this project's machine (2 cores,
-// AMD EPYC, double precision, 2 threads): the lattice at 160 MLUPS (rbcx bench lattice, 66^3 box
-// with its force field) and membrane + spreading + interpolation with the 4-point kernel at
-// 0.54 ms for 642 nodes. Used to predict run times before a run; to be replaced by a model
-// fitted from `rbcx study cost`.
+// The cost model of a coupled step: time per step from the lattice cells, the membrane nodes and
+// the delta kernel's support (points per node: 8, 27 or 64 for the 2-, 3- and 4-point kernels),
+//   seconds per step = per_cell cells + (per_node + per_node_point points) nodes.
+// The lattice update is memory-bound (cost per cell), the membrane forces and the node update
+// cost per node, spreading and interpolation per node and kernel point. `rbcx study cost` fits
+// the three coefficients on a ladder of runs and writes them to cost_model.toml, which
+// `rbcx check --cost-model` reads; the defaults below are such a fit on this project's machine.
 namespace rbcx::sim {
 
-inline constexpr double cost_seconds_per_cell_update = 1.0 / 160e6;
-inline constexpr double cost_seconds_per_node_update = 0.54e-3 / 642;
+struct CostModel {
+  double per_cell = 0, per_node = 0, per_node_point = 0;  // seconds
+  double seconds_per_step(double cells, double nodes, int kernel_points) const {
+    return per_cell * cells + (per_node + per_node_point * kernel_points) * nodes;
+  }
+};
 
-inline double estimate_seconds_per_step(double cells, double nodes) {
-  return cells * cost_seconds_per_cell_update + nodes * cost_seconds_per_node_update;
-}
+// Fitted by `rbcx study cost assets/scenes/validation_G0.2.toml --levels 2,3,4 --kernels 2,4`
+// (2 cores, AMD EPYC, 2 threads, double precision; README, "What accuracy costs").
+inline constexpr CostModel default_cost_model{6.25e-9, 0.0, 1.31e-8};
+
+// Points of the delta kernel per node, from its width (2, 3 or 4 lattice spacings).
+inline constexpr int kernel_points(int width) { return width * width * width; }
 
 }  // namespace rbcx::sim

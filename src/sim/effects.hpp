@@ -13,6 +13,8 @@ enum class Effect {
   shear,       // moving walls that drive u = gammadot y
   elasticity,  // the membrane's in-plane elastic forces (Skalak / neo-Hookean)
   bending,     // dihedral bending forces (needs cell.bending > 0)
+  area_constraint,    // global area penalty (needs cell.area_modulus > 0)
+  volume_constraint,  // global volume penalty (needs cell.volume_modulus > 0)
   marker,      // tracking of the marker node's angle
   flow_field,  // shear-plane velocity slices stored with each snapshot (for streamlines)
   count
@@ -28,6 +30,8 @@ inline constexpr EffectInfo effect_table[] = {
     {Effect::shear, "shear", "moving walls driving the simple shear"},
     {Effect::elasticity, "elasticity", "membrane elastic forces"},
     {Effect::bending, "bending", "membrane bending forces"},
+    {Effect::area_constraint, "area_constraint", "global membrane area penalty"},
+    {Effect::volume_constraint, "volume_constraint", "global cell volume penalty"},
     {Effect::marker, "marker", "marker point angle"},
     {Effect::flow_field, "flow_field", "shear-plane velocity slices in the snapshots"},
 };

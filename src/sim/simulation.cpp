@@ -23,6 +23,9 @@ membrane::MembraneParams membrane_params(const RunSetup& s, const LatticeUnits& 
   p.law = membrane::make_law(s.law, u.Es, s.C);
   p.elastic = s.elastic;
   p.kappa = u.kappa;
+  // Penalties scale with Es like the elastic law, so they keep their meaning when G changes.
+  p.k_area = s.area_modulus * u.Es;
+  p.k_volume = s.volume_modulus * u.Es / s.flow.radius;
   return p;
 }
 

@@ -36,6 +36,8 @@ struct RunSetup {
   membrane::CellSpec cell;  // radius is ignored: flow.radius sets it (in lattice spacings)
   std::string law = "skalak";
   double C = 1.0;
+  double area_modulus = 0.0;    // kS / Es, global area penalty (0: off)
+  double volume_modulus = 0.0;  // kV R / Es, global volume penalty (0: off)
   bool elastic = true;  // the effect "elasticity"
   double y0 = 0.0;      // start above the centre plane, lattice spacings
   coupling::Kernel kernel = coupling::Kernel::four_point;

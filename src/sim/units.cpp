@@ -1,5 +1,6 @@
 #include "sim/units.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -11,6 +12,10 @@ void positive(const char* key, double v) {
     throw std::invalid_argument(std::string(key) + " must be a positive number, got " + std::to_string(v));
 }
 }  // namespace
+
+double area_stiffness(double area_modulus, double radius) {
+  return std::max(1.0, area_modulus / (area_mode_factor * radius));
+}
 
 LatticeUnits derive(const Dimensionless& d) {
   positive("flow.G", d.G);
@@ -30,7 +35,7 @@ LatticeUnits derive(const Dimensionless& d) {
   u.Es = u.mu * u.gammadot * d.radius / d.G;
   u.kappa = d.bending * u.Es * d.radius * d.radius;
   u.steps_per_tstar = 1.0 / u.gammadot;
-  u.membrane_stability = u.Es / u.mu;
+  u.membrane_stability = u.Es / u.mu * area_stiffness(d.area_modulus, d.radius);
   return u;
 }
 

@@ -12,6 +12,7 @@ struct Dimensionless {
   double G = 0.2;          // mu gammadot R / Es (seed section 3)
   double Re = 0.1;         // rho gammadot R^2 / mu
   double bending = 0.0;    // kappa / (Es R^2)
+  double area_modulus = 0.0;  // kS / Es of the global area penalty (0: none)
   double radius = 6.0;     // R, the volume-equivalent radius, in lattice spacings
   double box = 10.0;       // cube edge in R (seed: 10 R)
   double tau = 1.0;        // LBM relaxation time
@@ -27,8 +28,18 @@ struct LatticeUnits {
   double steps_per_tstar = 0; // 1 / gammadot
   // Explicit membrane coupling: a node pulled by the stiffest elastic mode relaxes on a time
   // ~ mu dx / Es; Es dt / (mu dx) = Re nu / (G R) is its inverse in steps and must stay below ~1.
+  // A global area penalty kS adds one stiff mode, the cell's breathing, which relaxes on a time
+  // ~ mu R / kS; it counts as area_modulus / (area_mode_factor R) times the elastic number when
+  // that is larger (see area_stiffness).
   double membrane_stability = 0;
 };
+
+// How much stiffer than the elastic law the explicit coupling is with a global area penalty:
+// max(1, area_modulus / (area_mode_factor R)). Measured: a level-2 RBC at R = 2.78 dx with
+// Es dt/(mu dx) = 0.5 ran with kS = 170 Es and blew up with kS = 200 Es (kS dt/(mu R) ~ 33);
+// the factor 60 puts that limit at the same stability number, 0.5 x (200 / 170), as the rest.
+inline constexpr double area_mode_factor = 60.0;
+double area_stiffness(double area_modulus, double radius);
 
 // Throws std::invalid_argument naming the input and what is allowed.
 LatticeUnits derive(const Dimensionless& d);

@@ -22,7 +22,7 @@ namespace {
 // whatever check fires, the scene's Re is the key to change.
 std::string coupling_advice(const Simulation& s, const std::string& otherwise) {
   const double m = s.units().membrane_stability;
-  if (m <= 0.5) return otherwise;
+  if (m <= 0.5 * (1 + 1e-9)) return otherwise;  // "auto" Re sits on the bound
   char b[200];
   std::snprintf(b, sizeof b,
                 "the explicit membrane coupling is unstable (Es dt/(mu dx) = %.3g > 0.5): lower flow.Re or use "

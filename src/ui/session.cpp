@@ -198,7 +198,8 @@ Frame Session::make_frame(long index) {
   f.regime = sim::classify(t, th, mk);
   f.scene = scene_;
   const double cells = std::pow(static_cast<double>(u.n), 3);
-  f.model_seconds_per_step = sim::estimate_seconds_per_step(cells, sim_->cell().mesh.size());
+  f.model_seconds_per_step = sim::default_cost_model.seconds_per_step(
+      cells, sim_->cell().mesh.size(), sim::kernel_points(coupling::width(sim_->setup().kernel)));
   f.model_seconds_per_tstar = f.model_seconds_per_step * u.steps_per_tstar;
   f.notice = notice_;
   f.events.swap(events_);

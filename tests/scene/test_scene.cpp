@@ -73,6 +73,27 @@ TEST(Scene, AutoReynoldsNumberKeepsTheMembraneCouplingStable) {
   EXPECT_LT(sim::derive(scene::run_setup(soft).flow).membrane_stability, scene::max_membrane_stability);
 }
 
+// A global area penalty adds a stiff breathing mode: "auto" Re takes the smaller time step it
+// needs (sim::area_stiffness), so the stability number stays at the bound and the steps grow.
+TEST(Scene, AreaPenaltyTightensTheCouplingAndCostsSteps) {
+  const scene::Scene plain = scene::parse("[flow]\nG = 0.0005\n", "t.toml");
+  const scene::Scene held = scene::parse("[flow]\nG = 0.0005\n[cell]\narea_modulus = 2000\n", "t.toml");
+  const sim::RunSetup r = scene::run_setup(held);
+  EXPECT_DOUBLE_EQ(r.area_modulus, 2000.0);
+  const double factor = 2000.0 / (sim::area_mode_factor * held.resolution);
+  ASSERT_GT(factor, 1.0);
+  EXPECT_NEAR(plain.Re / held.Re, factor, 1e-9 * factor);
+  const sim::LatticeUnits u = sim::derive(r.flow);
+  EXPECT_NEAR(u.membrane_stability, scene::max_membrane_stability, 1e-12);
+  EXPECT_NEAR(u.steps_per_tstar / sim::derive(scene::run_setup(plain).flow).steps_per_tstar, factor, 1e-9 * factor);
+  EXPECT_THAT(error_of("[cell]\narea_modulus = -1\n"), HasSubstr("cell.area_modulus"));
+  EXPECT_THAT(error_of("[cell]\nvolume_modulus = -1\n"), HasSubstr("must be >= 0"));
+  EXPECT_THAT(error_of("[cell]\narea_modulus = 10\n[effects]\ndisable = [\"area_constraint\"]\n"),
+              HasSubstr("needs the effect \"area_constraint\""));
+  EXPECT_FALSE(sim::has(plain.effects, sim::Effect::area_constraint));
+  EXPECT_TRUE(sim::has(held.effects, sim::Effect::area_constraint));
+}
+
 TEST(Scene, EffectsFollowTheContentAndRefuseContradictions) {
   EXPECT_TRUE(sim::has(scene::parse("[cell]\nbending = 0.01\n", "t").effects, sim::Effect::bending));
   EXPECT_THAT(error_of("[cell]\nbending = 0.01\n[effects]\ndisable = [\"bending\"]\n"),

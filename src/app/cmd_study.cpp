@@ -1,0 +1,452 @@
+// `rbcx study cost SCENE ...`: what accuracy costs in time. Runs a ladder of resolutions of one
+// scene (mesh level with its matched lattice, lattice resolution, delta kernel) to a common t*,
+// each as its own `rbcx run` child (own memory, own OpenMP team), then tabulates seconds per
+// step and per t*, total time, peak memory and the errors of D_xy and theta against the finest
+// run and a published value where there is one; draws error against cost with the Pareto front;
+// fits the cost model (sim/cost.hpp) and judges it on each run it was not fitted on.
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "app/child_process.hpp"
+#include "app/commands.hpp"
+#include "app/cost_model_file.hpp"
+#include "io/results_reader.hpp"
+#include "membrane/mesh.hpp"
+#include "render/png.hpp"
+#include "render/renderer.hpp"
+#include "scene/scene.hpp"
+#include "study/cost_fit.hpp"
+#include "study/pareto.hpp"
+#include "study/published.hpp"
+#include "view/chart.hpp"
+
+namespace rbcx::app {
+
+namespace {
+const char* study_usage =
+    "usage: rbcx study cost SCENE [--set section.key=value]... [--levels 2,3,4] [--resolutions match,...]\n"
+    "                             [--kernels 2,4] [--t T] [--out DIR] [--size WxH]\n"
+    "Runs every combination of mesh level, lattice resolution and delta kernel on SCENE up to\n"
+    "t* = T, one `rbcx run` each (DIR/runs/NAME/), and writes to DIR:\n"
+    "  cost.md, cost.csv   seconds per step and per t*, total seconds, peak memory, D_xy and theta\n"
+    "                      at T, their errors against the finest run (and a published D where the\n"
+    "                      notes have one), the cost model's prediction of each run\n"
+    "  cost.png            max |D_xy error| against seconds per t*, log-log, Pareto front marked\n"
+    "  cost_model.toml     the fitted cost model, for `rbcx check --cost-model`\n"
+    "  --levels L,...        mesh levels 0-5 (default 2,3,4), each with its matched lattice\n"
+    "  --resolutions R,...   R in lattice units, or match (default: match)\n"
+    "  --kernels K,...       delta kernels 2, 3, 4 (default: the scene's)\n"
+    "  --t T                 compare at t* = T (default: the scene's t_end, at most 2)\n"
+    "  --out DIR             default study-cost\n"
+    "The finest run is the one with the most membrane nodes, then lattice cells, then kernel\n"
+    "points. Exit 0 when every run finished, 1 when one failed (its row says why).\n";
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string x; std::getline(in, x, ',');)
+    if (!x.empty()) out.push_back(x);
+  return out;
+}
+
+std::string format(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+// One rung of the ladder: what it is, then what it measured.
+struct Rung {
+  int level = 0;
+  std::string resolution;  // "match" or a number
+  std::string kernel;      // "2-point" ...
+  std::string name, label;
+  std::vector<std::string> sets;
+  double R = 0;
+  int n = 0, nodes = 0, points = 0;
+  double steps_per_tstar = 0, predicted = 0;
+  // measured
+  int exit_code = -1;
+  std::string failure;
+  double seconds_per_step = 0, seconds_per_tstar = 0, total = 0, peak_mb = 0;
+  std::vector<double> t, D, theta;
+  double D_at = NAN, theta_at = NAN, err_D = NAN, err_theta = NAN, max_err_D = NAN, model = NAN, loo = NAN;
+  bool ok() const { return exit_code == 0; }
+};
+
+// y(t) by linear interpolation in a sampled series (NaN outside it).
+double at(const std::vector<double>& t, const std::vector<double>& y, double x) {
+  if (t.empty() || x < t.front() - 1e-9 || x > t.back() + 1e-9) return NAN;
+  const auto it = std::lower_bound(t.begin(), t.end(), x);
+  if (it == t.begin()) return y.front();
+  if (it == t.end()) return y.back();
+  const std::size_t k = static_cast<std::size_t>(it - t.begin());
+  const double w = (x - t[k - 1]) / (t[k] - t[k - 1]);
+  return (1 - w) * y[k - 1] + w * y[k];
+}
+
+void write_whole(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".partial";
+  {
+    std::ofstream out(tmp);
+    out << text;
+    if (!out.flush()) throw std::runtime_error(path + ": cannot write");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error(path + ": cannot write");
+}
+
+struct Options {
+  std::string scene_path, out = "study-cost";
+  std::vector<std::string> sets, levels{"2", "3", "4"}, resolutions{"match"}, kernels;
+  double t = 0;
+  int width = 1280, height = 720;
+};
+
+Options parse_options(int argc, char** argv) {
+  Options o;
+  auto value = [&](int& a, const char* flag) -> std::string {
+    if (a + 1 >= argc) throw UsageError{"study", std::string(flag) + " needs a value"};
+    return argv[++a];
+  };
+  for (int a = 2; a < argc; ++a) {
+    const std::string arg = argv[a];
+    if (arg == "--set") o.sets.push_back(value(a, "--set"));
+    else if (arg == "--levels") o.levels = split(value(a, "--levels"));
+    else if (arg == "--resolutions") o.resolutions = split(value(a, "--resolutions"));
+    else if (arg == "--kernels") o.kernels = split(value(a, "--kernels"));
+    else if (arg == "--out") o.out = value(a, "--out");
+    else if (arg == "--t") {
+      const std::string v = value(a, "--t");
+      char* end = nullptr;
+      o.t = std::strtod(v.c_str(), &end);
+      if (*end || !(o.t > 0)) throw UsageError{"study", "--t must be a positive t*, got '" + v + "'"};
+    } else if (arg == "--size") {
+      const std::string v = value(a, "--size");
+      if (std::sscanf(v.c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width < 320 || o.height < 240 ||
+          o.width > 8192 || o.height > 8192)
+        throw UsageError{"study", "--size must be WxH between 320x240 and 8192x8192, got '" + v + "'"};
+    } else if (!arg.empty() && arg[0] == '-') {
+      throw UsageError{"study", "unknown option '" + arg +
+                                    "' (options: --set, --levels, --resolutions, --kernels, --t, --out, --size)"};
+    } else if (o.scene_path.empty()) {
+      o.scene_path = arg;
+    } else {
+      throw UsageError{"study", "one scene file only (got '" + o.scene_path + "' and '" + arg + "')"};
+    }
+  }
+  if (o.scene_path.empty()) throw UsageError{"study", "needs a scene file, e.g. assets/scenes/validation_G0.2.toml"};
+  if (o.levels.empty() || o.resolutions.empty()) throw UsageError{"study", "--levels and --resolutions need values"};
+  for (const std::string& l : o.levels)
+    if (l.size() != 1 || l[0] < '0' || l[0] > '5')
+      throw UsageError{"study", "--levels takes mesh levels 0-5 separated by commas, got '" + l + "'"};
+  for (std::string& k : o.kernels) {
+    if (k == "2" || k == "3" || k == "4") k += "-point";
+    if (k != "2-point" && k != "3-point" && k != "4-point")
+      throw UsageError{"study", "--kernels takes 2, 3 and 4 (points of the delta kernel), got '" + k + "'"};
+  }
+  for (const std::string& r : o.resolutions) {
+    char* end = nullptr;
+    const double v = std::strtod(r.c_str(), &end);
+    if (r != "match" && (*end || !(v > 0)))
+      throw UsageError{"study", "--resolutions takes R in lattice units or match, got '" + r + "'"};
+  }
+  return o;
+}
+
+// The ladder: every level x resolution x kernel, each a valid scene (checked before anything runs).
+std::vector<Rung> ladder(const Options& o, const scene::Scene& base, double T) {
+  std::vector<Rung> rungs;
+  const std::vector<std::string> kernels = o.kernels.empty() ? std::vector<std::string>{base.kernel} : o.kernels;
+  for (const std::string& l : o.levels)
+    for (const std::string& r : o.resolutions)
+      for (const std::string& k : kernels) {
+        Rung g;
+        g.level = l[0] - '0';
+        g.resolution = r;
+        g.kernel = k;
+        g.sets = o.sets;
+        for (const std::string& s : std::vector<std::string>{"cell.mesh_level=" + l, "domain.resolution=" + (r == "match" ? "\"match\"" : r),
+                              "domain.kernel=\"" + k + "\"", "run.t_end=" + format("%.17g", T),
+                              "run.output_every=" + format("%.17g", std::min(base.output_every, T / 20)),
+                              std::string("run.snapshot_every=0")})
+          g.sets.push_back(s);
+        const scene::Scene s = scene::load(o.scene_path, g.sets);  // throws SceneError
+        const sim::RunSetup setup = scene::run_setup(s);
+        const sim::LatticeUnits u = sim::derive(setup.flow);
+        g.R = s.resolution;
+        g.n = u.n;
+        g.nodes = membrane::icosphere_nodes(g.level);
+        g.points = sim::kernel_points(coupling::width(setup.kernel));
+        g.steps_per_tstar = u.steps_per_tstar;
+        g.predicted = sim::default_cost_model.seconds_per_step(std::pow(double(u.n), 3), g.nodes, g.points) *
+                      std::ceil(T * u.steps_per_tstar);
+        g.label = "L" + l + " R" + format("%.3g", g.R) + " " + k;
+        g.name = "L" + l + "_R" + format("%.3g", g.R) + "_" + k.substr(0, 1) + "pt";
+        rungs.push_back(g);
+      }
+  std::sort(rungs.begin(), rungs.end(), [](const Rung& a, const Rung& b) { return a.predicted < b.predicted; });
+  return rungs;
+}
+
+void measure(Rung& g, const Options& o, const std::string& dir) {
+  std::vector<std::string> args{"run", o.scene_path};
+  for (const std::string& s : g.sets) args.insert(args.end(), {"--set", s});
+  args.insert(args.end(), {"--out", dir});
+  const ChildResult c = run_self(args, dir + "/log.txt");
+  g.exit_code = c.exit_code;
+  g.total = c.wall_seconds;
+  g.peak_mb = c.peak_rss_mb;
+  if (!g.ok()) {
+    // The run's own last line says why (watchdog, signal, bad input).
+    std::ifstream log(dir + "/log.txt");
+    for (std::string line; std::getline(log, line);)
+      if (!line.empty()) g.failure = line;
+    return;
+  }
+  const io::ResultsReader r(dir + "/results.h5");
+  g.t = r.series("t_star");
+  // Time per step from the wall clock between the first output after t* = 0 and the last: the
+  // steps and the per-output diagnostics a run pays, without its start-up (mesh, lattice set-up,
+  // first touch of memory), which `total` keeps.
+  const std::vector<double>& wall = r.series("wall_seconds");
+  const std::size_t last = std::min(wall.size(), g.t.size()) - 1;
+  if (last >= 2) {
+    g.seconds_per_tstar = (wall[last] - wall[1]) / (g.t[last] - g.t[1]);
+  } else {
+    g.seconds_per_tstar = r.attribute("wall_seconds") / std::max(g.t.back(), 1e-12);
+  }
+  g.seconds_per_step = g.seconds_per_tstar / g.steps_per_tstar;
+  g.D = r.series("D_xy");
+  g.theta = r.series("theta_deg");
+}
+
+// Errors against the finest run: at T, and the largest D_xy difference over [0, T].
+void compare(std::vector<Rung>& rungs, const Rung& fine, double T) {
+  for (Rung& g : rungs) {
+    if (!g.ok()) continue;
+    g.D_at = at(g.t, g.D, T);
+    g.theta_at = at(g.t, g.theta, T);
+    g.err_D = std::abs(g.D_at - at(fine.t, fine.D, T));
+    g.err_theta = std::abs(std::remainder(g.theta_at - at(fine.t, fine.theta, T), 180.0));
+    g.max_err_D = 0;
+    for (std::size_t k = 0; k < fine.t.size(); ++k)
+      if (fine.t[k] <= T + 1e-9) g.max_err_D = std::max(g.max_err_D, std::abs(at(g.t, g.D, fine.t[k]) - fine.D[k]));
+  }
+}
+
+std::string table_markdown(const std::vector<Rung>& rungs, const Rung* fine, double T,
+                           const std::optional<study::Published>& pub) {
+  std::ostringstream m;
+  m << "| run | nodes | lattice | kernel | ms/step | s per t* | total s | peak MB | D_xy(" << T << ") | theta(" << T
+    << ") | err D | err theta | max err D | model ms/step (left out) |" << (pub ? " D - published |" : "") << "\n";
+  m << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|" << (pub ? "---|" : "") << "\n";
+  for (const Rung& g : rungs) {
+    m << "| " << g.label << (fine == &g ? " (finest)" : "") << " | " << g.nodes << " | " << g.n << "^3 | "
+      << g.kernel << " | ";
+    if (!g.ok()) {
+      m << "failed (exit " << g.exit_code << "): " << g.failure << " |||||||||" << (pub ? "|" : "") << "\n";
+      continue;
+    }
+    m << format("%.3g", 1e3 * g.seconds_per_step) << " | " << format("%.3g", g.seconds_per_tstar) << " | "
+      << format("%.3g", g.total) << " | " << format("%.0f", g.peak_mb) << " | " << format("%.4f", g.D_at) << " | "
+      << format("%.2f", g.theta_at) << " | " << (fine == &g ? "-" : format("%.2e", g.err_D)) << " | "
+      << (fine == &g ? "-" : format("%.2f", g.err_theta)) << " | " << (fine == &g ? "-" : format("%.2e", g.max_err_D))
+      << " | " << format("%.3g", 1e3 * g.model)
+      << (std::isnan(g.loo) ? std::string() : " (" + format("%+.0f%%", 100 * g.loo) + ")") << " |";
+    if (pub) m << " " << format("%+.4f", g.D_at - pub->D) << " |";
+    m << "\n";
+  }
+  return m.str();
+}
+
+std::string table_csv(const std::vector<Rung>& rungs, const Rung* fine) {
+  std::ostringstream c;
+  c << "name,level,nodes,lattice_n,resolution,kernel,finest,exit_code,seconds_per_step,seconds_per_tstar,"
+       "total_seconds,peak_mb,D_xy,theta_deg,error_D,error_theta_deg,max_error_D,model_seconds_per_step,"
+       "leave_one_out_error\n";
+  for (const Rung& g : rungs)
+    c << g.name << "," << g.level << "," << g.nodes << "," << g.n << "," << format("%.6g", g.R) << "," << g.kernel << ","
+      << (fine == &g) << "," << g.exit_code << "," << format("%.6g", g.seconds_per_step) << ","
+      << format("%.6g", g.seconds_per_tstar) << "," << format("%.6g", g.total) << "," << format("%.6g", g.peak_mb) << ","
+      << format("%.8g", g.D_at) << "," << format("%.6g", g.theta_at) << "," << format("%.6g", g.err_D) << ","
+      << format("%.6g", g.err_theta) << "," << format("%.6g", g.max_err_D) << "," << format("%.6g", g.model) << ","
+      << format("%.4g", g.loo) << "\n";
+  return c.str();
+}
+
+int study_cost(int argc, char** argv) {
+  const Options o = parse_options(argc, argv);
+  scene::Scene base;
+  std::vector<Rung> rungs;
+  double T = 0;
+  try {
+    base = scene::load(o.scene_path, o.sets);
+    T = o.t > 0 ? o.t : std::min(base.t_end, 2.0);
+    rungs = ladder(o, base, T);
+  } catch (const scene::SceneError& e) {
+    std::fprintf(stderr, "rbcx study: %s\n", e.what());
+    return 1;
+  }
+  mkdir(o.out.c_str(), 0755);
+  mkdir((o.out + "/runs").c_str(), 0755);
+  double predicted = 0;
+  for (const Rung& g : rungs) predicted += g.predicted;
+  std::printf("study cost: %s, %zu runs to t* = %g, ~%.3g s predicted (built-in cost model)\n", o.scene_path.c_str(),
+              rungs.size(), T, predicted);
+
+  for (std::size_t k = 0; k < rungs.size(); ++k) {
+    Rung& g = rungs[k];
+    const std::string dir = o.out + "/runs/" + g.name;
+    mkdir(dir.c_str(), 0755);
+    std::printf("[%zu/%zu] %s: %d nodes, %d^3 cells, ~%.3g s predicted ... ", k + 1, rungs.size(), g.label.c_str(),
+                g.nodes, g.n, g.predicted);
+    std::fflush(stdout);
+    measure(g, o, dir);
+    if (g.ok())
+      std::printf("%.3g s (%.3g ms/step, %.0f MB)\n", g.total, 1e3 * g.seconds_per_step, g.peak_mb);
+    else
+      std::printf("failed (exit %d): %s\n", g.exit_code, g.failure.c_str());
+    std::fflush(stdout);
+    if (g.exit_code == 130 || g.exit_code == 143) {  // Ctrl-C / SIGTERM: stop the study here
+      rungs.resize(k + 1);
+      break;
+    }
+  }
+
+  // The finest finished run is the reference of the errors.
+  const Rung* fine = nullptr;
+  for (const Rung& g : rungs)
+    if (g.ok() && (!fine || std::tie(g.nodes, g.n, g.points) > std::tie(fine->nodes, fine->n, fine->points))) fine = &g;
+  if (fine) compare(rungs, *fine, T);
+
+  // The cost model, fitted on every finished run, and judged on each with the others' fit.
+  std::vector<study::Measurement> m;
+  std::vector<Rung*> measured;
+  for (Rung& g : rungs)
+    if (g.ok() && g.seconds_per_step > 0) {
+      m.push_back({std::pow(double(g.n), 3), double(g.nodes), g.points, g.seconds_per_step});
+      measured.push_back(&g);
+    }
+  std::optional<sim::CostModel> model;
+  if (m.size() >= 2) {
+    model = study::fit_cost(m);
+    const std::vector<double> loo = study::leave_one_out(m);
+    for (std::size_t k = 0; k < measured.size(); ++k) {
+      measured[k]->model = model->seconds_per_step(m[k].cells, m[k].nodes, m[k].kernel_points);
+      measured[k]->loo = loo[k];
+    }
+  }
+
+  const std::optional<study::Published> pub = study::published_steady_D(base.shape, base.law, base.C, base.bending, base.G);
+  std::ostringstream md;
+  md << "# rbcx study cost: " << o.scene_path << ", t* = " << T << "\n\n";
+  md << "`rbcx study cost " << o.scene_path;
+  for (const std::string& s : o.sets) md << " --set " << s;
+  md << " --levels ";
+  for (std::size_t k = 0; k < o.levels.size(); ++k) md << (k ? "," : "") << o.levels[k];
+  md << " --resolutions ";
+  for (std::size_t k = 0; k < o.resolutions.size(); ++k) md << (k ? "," : "") << o.resolutions[k];
+  if (!o.kernels.empty()) {
+    md << " --kernels ";
+    for (std::size_t k = 0; k < o.kernels.size(); ++k) md << (k ? "," : "") << o.kernels[k].substr(0, 1);
+  }
+  md << " --t " << T << "` on " << std::thread::hardware_concurrency() << " hardware threads.\n\n";
+  md << table_markdown(rungs, fine, T, pub) << "\n";
+  md << "Errors are absolute, against the finest run; `max err D` is the largest |D_xy - D_xy(finest)| over "
+        "0 <= t* <= "
+     << T << ". The model column is the fitted cost model's time per step, with in brackets the error of the model "
+             "fitted on the other runs only.\n";
+  if (pub)
+    md << "\nPublished steady D = " << format("%.4g", pub->D) << (pub->spread > 0 ? format(" +- %.3g", pub->spread) : "")
+       << " (" << pub->source << "); compare at a t* where the run has settled.\n";
+  if (model)
+    md << "\nCost model: " << format("%.4g", model->per_cell) << " s per cell + (" << format("%.4g", model->per_node)
+       << " + " << format("%.4g", model->per_node_point) << " x kernel points) s per node, per step.\n";
+
+  // Recommendations: the cheapest run within 10% ("quick look") and 2% ("figure quality") of the
+  // finest run's largest |D_xy|, measured as the largest difference over the run.
+  if (fine) {
+    double peak = 0;
+    for (double d : fine->D) peak = std::max(peak, std::abs(d));
+    auto cheapest_within = [&](double frac) -> const Rung* {
+      const Rung* best = nullptr;
+      for (const Rung& g : rungs)
+        if (g.ok() && g.max_err_D <= frac * peak && (!best || g.seconds_per_tstar < best->seconds_per_tstar)) best = &g;
+      return best;
+    };
+    const Rung* quick = cheapest_within(0.10);
+    const Rung* figure = cheapest_within(0.02);
+    md << "\nRecommended: quick look (D_xy within 10% of its peak " << format("%.3g", peak)
+       << "): " << (quick ? quick->label : "-") << "; figure quality (within 2%): " << (figure ? figure->label : "-")
+       << (figure == fine ? " (the finest run: add a finer level to know its own error)" : "") << ".\n";
+  }
+  write_whole(o.out + "/cost.md", md.str());
+  write_whole(o.out + "/cost.csv", table_csv(rungs, fine));
+  if (model) {
+    std::time_t now = std::time(nullptr);
+    char when[64];
+    std::strftime(when, sizeof when, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+    write_cost_model(o.out + "/cost_model.toml", *model,
+                     "fitted by rbcx study cost on " + o.scene_path + ", " + std::to_string(m.size()) + " runs, " +
+                         when + "\nuse with: rbcx check SCENE --cost-model " + o.out + "/cost_model.toml");
+  }
+
+  // The chart: error against cost, the front joined.
+  std::vector<study::CostPoint> pts;
+  std::vector<const Rung*> who;
+  for (const Rung& g : rungs)
+    if (g.ok() && &g != fine && g.max_err_D > 0) {
+      pts.push_back({g.seconds_per_tstar, g.max_err_D});
+      who.push_back(&g);
+    }
+  std::vector<view::ChartPoint> chart;
+  for (std::size_t k = 0; k < who.size(); ++k) chart.push_back({who[k]->label, pts[k].cost, pts[k].error, false});
+  for (int i : study::pareto_front(pts)) chart[static_cast<std::size_t>(i)].on_front = true;
+  view::ChartOptions co;
+  co.width = o.width;
+  co.height = o.height;
+  co.title = "What accuracy costs: " + o.scene_path + " to t* = " + format("%g", T);
+  co.xlabel = "seconds per unit t* (2 cores)";
+  co.ylabel = "max |D_xy - D_xy(finest)|";
+  if (fine) {
+    co.x_line = fine->seconds_per_tstar;
+    co.x_line_label = "finest: " + fine->label;
+  }
+  render::Renderer renderer;
+  render::write_png(o.out + "/cost.png", renderer.render(view::view_loglog_chart(chart, co)), render::png_small);
+
+  std::printf("\n%s\nwrote %s/cost.md, cost.csv, cost.png%s\n", table_markdown(rungs, fine, T, pub).c_str(),
+              o.out.c_str(), model ? ", cost_model.toml" : "");
+  for (const Rung& g : rungs)
+    if (!g.ok()) return 1;
+  return 0;
+}
+}  // namespace
+
+int cmd_study(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    std::fputs(study_usage, argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  if (!std::strcmp(argv[1], "cost")) {
+    if (argc >= 3 && (!std::strcmp(argv[2], "--help") || !std::strcmp(argv[2], "-h"))) {
+      std::fputs(study_usage, stdout);
+      return 0;
+    }
+    return study_cost(argc, argv);
+  }
+  throw UsageError{"study", std::string("unknown study '") + argv[1] + "'; studies: cost"};
+}
+
+}  // namespace rbcx::app
