@@ -91,6 +91,11 @@ rbcx_test(test_cli_fast fast
   app/test_cli.cpp
   app/test_cli_render.cpp
   app/test_cli_play.cpp
-  app/test_cli_resume.cpp)
+  app/test_cli_resume.cpp
+  app/test_cli_study.cpp)
 target_compile_definitions(test_cli_fast PRIVATE RBCX_BINARY="$<TARGET_FILE:rbcx>" RBCX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli_fast rbcx)
+rbcx_test(test_paraview validation
+  io/test_paraview.cpp)
+target_compile_definitions(test_paraview PRIVATE RBCX_BINARY="$<TARGET_FILE:rbcx>" RBCX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_paraview rbcx)

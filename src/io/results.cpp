@@ -264,25 +264,40 @@ std::vector<double> read_snapshot_times(const std::string& h5) {
 }
 
 void write_xdmf(const std::string& xdmf, const std::string& h5, int nodes, int triangles, const std::vector<double>& t) {
+  // For ParaView's default XDMF reader (Xdmf3ReaderS in ParaView 5.11): each snapshot's
+  // geometry is a slab of /snapshots/positions named in the path, "file:/dataset|start:stride:
+  // count:dimensions" (the reader takes no nested HyperSlab DataItem: it reads it as no
+  // points). Checked with pvpython: a time step per snapshot, Nn points, Nt triangles. Without
+  // snapshots the reference shape stands alone, so the file still opens as the cell.
   const std::string tmp = xdmf + ".partial";
   {
     std::ofstream o(tmp);
-    o << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
-      << "<Grid Name=\"membrane\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-    for (std::size_t k = 0; k < t.size(); ++k) {
-      o << "  <Grid Name=\"t" << k << "\" GridType=\"Uniform\">\n"
-        << "    <Time Value=\"" << t[k] << "\"/>\n"
-        << "    <Topology TopologyType=\"Triangle\" NumberOfElements=\"" << triangles << "\">\n"
+    auto topology = [&] {
+      o << "    <Topology TopologyType=\"Triangle\" NumberOfElements=\"" << triangles << "\">\n"
         << "      <DataItem Dimensions=\"" << triangles << " 3\" NumberType=\"Int\" Format=\"HDF\">" << h5
-        << ":/mesh/triangles</DataItem>\n    </Topology>\n"
-        << "    <Geometry GeometryType=\"XYZ\">\n"
-        << "      <DataItem ItemType=\"HyperSlab\" Dimensions=\"" << nodes << " 3\" Type=\"HyperSlab\">\n"
-        << "        <DataItem Dimensions=\"3 3\" Format=\"XML\">" << k << " 0 0  1 1 1  1 " << nodes << " 3</DataItem>\n"
-        << "        <DataItem Dimensions=\"" << t.size() << " " << nodes << " 3\" NumberType=\"Float\" Precision=\"8\" "
-        << "Format=\"HDF\">" << h5 << ":/snapshots/positions</DataItem>\n"
-        << "      </DataItem>\n    </Geometry>\n  </Grid>\n";
+        << ":/mesh/triangles</DataItem>\n    </Topology>\n";
+    };
+    o << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n";
+    if (t.empty()) {
+      o << "<Grid Name=\"reference\" GridType=\"Uniform\">\n";
+      topology();
+      o << "    <Geometry GeometryType=\"XYZ\">\n      <DataItem Dimensions=\"" << nodes
+        << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5 << ":/mesh/reference</DataItem>\n"
+        << "    </Geometry>\n</Grid>\n";
+    } else {
+      o << "<Grid Name=\"membrane\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+      for (std::size_t k = 0; k < t.size(); ++k) {
+        o << "  <Grid Name=\"t" << k << "\" GridType=\"Uniform\">\n"
+          << "    <Time Value=\"" << t[k] << "\"/>\n";
+        topology();
+        o << "    <Geometry GeometryType=\"XYZ\">\n      <DataItem Dimensions=\"" << nodes
+          << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5 << ":/snapshots/positions|" << k
+          << " 0 0:1 1 1:1 " << nodes << " 3:" << t.size() << " " << nodes << " 3</DataItem>\n"
+          << "    </Geometry>\n  </Grid>\n";
+      }
+      o << "</Grid>\n";
     }
-    o << "</Grid>\n</Domain>\n</Xdmf>\n";
+    o << "</Domain>\n</Xdmf>\n";
     if (!o) throw std::runtime_error("cannot write " + tmp);
   }
   if (std::rename(tmp.c_str(), xdmf.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp);

@@ -35,7 +35,7 @@ LatticeUnits derive(const Dimensionless& d) {
   u.Es = u.mu * u.gammadot * d.radius / d.G;
   u.kappa = d.bending * u.Es * d.radius * d.radius;
   u.steps_per_tstar = 1.0 / u.gammadot;
-  u.membrane_stability = u.Es / u.mu * area_stiffness(d.area_modulus, d.radius);
+  u.membrane_stability = u.Es / u.mu * area_stiffness(d.breathing_modulus, d.radius);
   return u;
 }
 

@@ -12,7 +12,10 @@ struct Dimensionless {
   double G = 0.2;          // mu gammadot R / Es (seed section 3)
   double Re = 0.1;         // rho gammadot R^2 / mu
   double bending = 0.0;    // kappa / (Es R^2)
-  double area_modulus = 0.0;  // kS / Es of the global area penalty (0: none)
+  // The global penalties' stiffness of the cell's breathing mode, as an area modulus kS / Es:
+  // area_modulus + 0.75 volume_modulus (a normal shift d of a sphere's surface gives the
+  // pressure 4 kS d / R^2 through the area, 3 kV d / R through the volume; kV = vm Es / R).
+  double breathing_modulus = 0.0;
   double radius = 6.0;     // R, the volume-equivalent radius, in lattice spacings
   double box = 10.0;       // cube edge in R (seed: 10 R)
   double tau = 1.0;        // LBM relaxation time
@@ -28,9 +31,9 @@ struct LatticeUnits {
   double steps_per_tstar = 0; // 1 / gammadot
   // Explicit membrane coupling: a node pulled by the stiffest elastic mode relaxes on a time
   // ~ mu dx / Es; Es dt / (mu dx) = Re nu / (G R) is its inverse in steps and must stay below ~1.
-  // A global area penalty kS adds one stiff mode, the cell's breathing, which relaxes on a time
-  // ~ mu R / kS; it counts as area_modulus / (area_mode_factor R) times the elastic number when
-  // that is larger (see area_stiffness).
+  // A global area (or volume) penalty adds one stiff mode, the cell's breathing, which relaxes
+  // on a time ~ mu R / kS; it counts as breathing_modulus / (area_mode_factor R) times the
+  // elastic number when that is larger (see area_stiffness).
   double membrane_stability = 0;
 };
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,30 @@ inline std::string rbc(double G, int level, double theta0_deg, double box) {
   return "[cell]\nshape = \"biconcave\"\nmesh_level = " + std::to_string(level) +
          "\ntheta0_deg = " + std::to_string(theta0_deg) + "\n[flow]\nG = " + std::to_string(G) +
          "\n[domain]\nbox = " + std::to_string(box) + "\n[run]\nsnapshot_every = 0\n";
+}
+
+// D_xy's swing (max - min) over each half turn of a tumbling run, counted back from the end,
+// oldest first.
+inline std::vector<double> half_turn_swings(const Track& k, double period) {
+  const double t_end = k.t.back();
+  const int halves = static_cast<int>(t_end / period);
+  std::vector<double> swings;
+  for (int h = halves; h >= 1; --h) {
+    double lo = 1, hi = 0;
+    for (std::size_t i = 0; i < k.t.size(); ++i)
+      if (k.t[i] > t_end - h * period && k.t[i] <= t_end - (h - 1) * period) lo = std::min(lo, k.D[i]), hi = std::max(hi, k.D[i]);
+    swings.push_back(hi - lo);
+  }
+  return swings;
+}
+
+// "Constant amplitude": the last two half turns swing by the same to 10%.
+inline void expect_constant_amplitude(const Track& k, double period) {
+  const std::vector<double> sw = half_turn_swings(k, period);
+  for (std::size_t i = 0; i < sw.size(); ++i) std::printf("  D swing over half turn %zu: %.4f\n", i + 1, sw[i]);
+  ASSERT_GE(sw.size(), 2u);
+  EXPECT_GT(sw[sw.size() - 2], 0.0);
+  EXPECT_NEAR(sw.back() / sw[sw.size() - 2], 1.0, 0.1);
 }
 
 }  // namespace rbc_validation

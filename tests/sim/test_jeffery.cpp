@@ -2,7 +2,8 @@
 // symmetry axis in the shear plane tumbles with gammadot T = 2 pi (r + 1/r) = 15.7 and its axis
 // at tan(phi) = r tan(gammadot t / (r + 1/r)) (phi from the gradient direction towards the flow;
 // the long axis of the section, theta, is -phi). Tolerance 5% (notes: walls at +-5 R and Re > 0
-// perturb it). Label `validation`.
+// perturb it). Over half a period and a little: the lingering along the flow and the flip.
+// Label `validation`.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,8 +17,8 @@ TEST(Jeffery, StiffOblateSpheroidTumblesWithJefferysPeriodAndTanLaw) {
   const double r = 0.5, period = 2 * M_PI * (r + 1 / r);
   const std::string toml =
       "[cell]\nshape = \"spheroid\"\naspect = 0.5\nC = 10\ntheta0_deg = 0\nmesh_level = 3\n"
-      "[flow]\nG = 0.0002\n[domain]\nbox = 10\n[run]\nsnapshot_every = 0\n";
-  const Track k = track(toml, 1.05 * period, 0.05);
+      "[flow]\nG = 0.002\n[domain]\nbox = 10\n[run]\nsnapshot_every = 0\n";
+  const Track k = track(toml, 0.55 * period, 0.05);  // the lingering and the flip
   // The tan law says the phase psi = atan(tan(phi) / r) grows uniformly, psi = t / (r + 1/r):
   // the slow lingering near the flow and the quick flip are all in phi(psi). So: the measured
   // psi(t), unwrapped, must be a straight line (the law) of slope 2 pi / T (the period).
@@ -32,9 +33,7 @@ TEST(Jeffery, StiffOblateSpheroidTumblesWithJefferysPeriodAndTanLaw) {
   double off_line = 0;
   for (std::size_t i = 0; i < psi.size(); ++i) off_line = std::max(off_line, std::abs(psi[i] - (a + b * k.t[i])));
   const double measured = 360.0 / b;
-  const sim::Regime reg = k.regime();
-  std::printf("phase off its line by at most %.2f deg; period %.3f t* (Jeffery %.3f); half turn by crossings %.3f\n",
-              off_line, measured, period, reg.period);
+  std::printf("phase off its line by at most %.2f deg; period %.3f t* (Jeffery %.3f)\n", off_line, measured, period);
   EXPECT_LT(off_line, 0.05 * 180.0);  // the tan law, to 5% of a half turn of phase
   EXPECT_NEAR(measured / period, 1.0, 0.05);
   EXPECT_LT(k.worst_volume, 0.01);

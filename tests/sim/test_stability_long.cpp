@@ -1,4 +1,4 @@
-// The long hard cases (label `long`, not in CI: `ctest -L long`, about 10 minutes on 2 cores).
+// The long cases (label `long`, not in CI: `ctest -L long`, about 20 minutes on 2 cores).
 // Same checks as the short suite (stability_case.hpp), on the cases that need many steps or many
 // nodes: a stiff membrane at G = 0.0005 over a whole flip (22 000 steps per t*), and the finest
 // mesh, level 5 (10242 nodes on a 134^3 lattice).
@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "rbc_track.hpp"
 #include "stability_case.hpp"
 
 using stability_test::rbc;
@@ -23,4 +24,14 @@ TEST(StabilityLong, StiffMembraneOverAFullFlipAtG0_0005) {
 
 TEST(StabilityLong, FinestMeshLevel5) {
   run_case({"level5", rbc("area_modulus = 34", "G = 0.2", "", 5), 0.5});
+}
+
+// Seed section 3.2 at its own G = 0.001: tumbling with a constant-amplitude oscillation of D
+// over four half turns, at level 3 in a box of 6 R (33 t*, 370 000 steps).
+TEST(ValidationLong, ConstantAmplitudeTumblingAtG0_001) {
+  const rbc_validation::Track k = rbc_validation::track(rbc_validation::rbc(0.001, 3, 45, 6), 33.0, 0.05);
+  const rbcx::sim::Regime r = k.regime();
+  ASSERT_EQ(r.motion, rbcx::sim::Motion::tumbling);
+  rbc_validation::expect_constant_amplitude(k, r.period);
+  EXPECT_LT(k.worst_volume, 0.01);
 }
