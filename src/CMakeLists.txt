@@ -146,6 +146,7 @@ add_executable(rbcx
   app/run_output.cpp
   app/cmd_play.cpp
   app/cmd_study.cpp
+  app/study_rows.cpp
   app/child_process.cpp
   app/cost_model_file.cpp)
 target_compile_definitions(rbcx PRIVATE RBCX_VERSION="${PROJECT_VERSION}" RBCX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
