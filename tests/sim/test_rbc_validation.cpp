@@ -46,9 +46,8 @@ TEST(RbcValidation, ElongatesFallsTowardsTheFlowAndTankTreadsAtG0_2) {
 
 // Seed section 3.2, G = 0.001: the cell tumbles like a rigid body (marker and axis turn
 // together through 180 deg). Level 2 in the seed's box of 10 R, three half turns. (Its
-// constant-amplitude D is checked at level 3 below, at G = 0.0025 in CI and at G = 0.001 in the
-// long suite: level 2 leaks 1.1% of the volume over the 180 000 steps that four half turns take
-// here, level 3 twenty times less.)
+// constant-amplitude D is checked at level 3 over four half turns in the long suite: level 2
+// leaks 1.1% of the volume over the 180 000 steps that takes here, level 3 twenty times less.)
 TEST(RbcValidation, TumblesRigidlyAtG0_001) {
   const Track k = track(rbc(0.001, 2, 45, 10), 24.0, 0.05);
   const sim::Regime r = k.regime();
@@ -60,8 +59,9 @@ TEST(RbcValidation, TumblesRigidlyAtG0_001) {
 }
 
 // Seed section 3.4, Fig. 15, G = 0.0025: the initial angle does not change the period of the
-// motion. Periods from theta0 = 0, 45 and 90 deg within 10% of each other, and each run's D
-// oscillates with a constant amplitude. Level 3 in a box
+// motion. Periods from theta0 = 0, 45 and 90 deg within 10% of each other. (D's amplitude is
+// still settling over these two half turns, by 10-20%: its constancy is checked over four half
+// turns in the long suite.) Level 3 in a box
 // of 6 R (level 2 leaks 1.3-1.5% of the volume over these 50 000 steps).
 TEST(RbcValidation, InitialAngleLeavesThePeriodAtG0_0025) {
   double p[3];
@@ -72,7 +72,6 @@ TEST(RbcValidation, InitialAngleLeavesThePeriodAtG0_0025) {
     ASSERT_EQ(r.motion, sim::Motion::tumbling) << "theta0 = " << theta0[i];
     p[i] = r.period;
     std::printf("theta0 = %g: half-turn period %.2f t*\n", theta0[i], p[i]);
-    expect_constant_amplitude(k, r.period);
     EXPECT_LT(k.worst_volume, 0.01);
   }
   const double lo = std::min({p[0], p[1], p[2]}), hi = std::max({p[0], p[1], p[2]});
