@@ -63,7 +63,8 @@ rbcx_test(test_stability stability
 rbcx_test(test_stability_long long
   sim/test_stability_long.cpp)
 rbcx_test(test_scene_fast fast
-  scene/test_scene.cpp)
+  scene/test_scene.cpp
+  sim/test_single_precision.cpp)
 target_compile_definitions(test_scene_fast PRIVATE RBCX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 set(RBCX_TEST_LIBS rbcx_io)

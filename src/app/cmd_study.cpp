@@ -16,6 +16,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include "app/child_process.hpp"
@@ -37,8 +38,9 @@ namespace rbcx::app {
 namespace {
 const char* study_usage =
     "usage: rbcx study cost SCENE [--set section.key=value]... [--levels 2,3,4] [--resolutions match,...]\n"
-    "                             [--kernels 2,4] [--t T] [--out DIR] [--size WxH]\n"
-    "Runs every combination of mesh level, lattice resolution and delta kernel on SCENE up to\n"
+    "                             [--kernels 2,4] [--precisions double,single] [--t T] [--out DIR]\n"
+    "                             [--size WxH]\n"
+    "Runs every combination of mesh level, lattice resolution, delta kernel and precision on SCENE up to\n"
     "t* = T, one `rbcx run` each (DIR/runs/NAME/), and writes to DIR:\n"
     "  cost.md, cost.csv   seconds per step and per t*, total seconds, peak memory, D_xy and theta\n"
     "                      at T, their errors against the finest run (and a published D where the\n"
@@ -48,10 +50,11 @@ const char* study_usage =
     "  --levels L,...        mesh levels 0-5 (default 2,3,4), each with its matched lattice\n"
     "  --resolutions R,...   R in lattice units, or match (default: match)\n"
     "  --kernels K,...       delta kernels 2, 3, 4 (default: the scene's)\n"
+    "  --precisions P,...    double, single: the populations' precision (default: the scene's)\n"
     "  --t T                 compare at t* = T (default: the scene's t_end, at most 2)\n"
     "  --out DIR             default study-cost\n"
     "The finest run is the one with the most membrane nodes, then lattice cells, then kernel\n"
-    "points. Exit 0 when every run finished, 1 when one failed (its row says why).\n";
+    "points, then double precision. Exit 0 when every run finished, 1 when one failed (its row says why).\n";
 
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;
@@ -79,7 +82,7 @@ void write_whole(const std::string& path, const std::string& text) {
 
 struct Options {
   std::string scene_path, out = "study-cost";
-  std::vector<std::string> sets, levels{"2", "3", "4"}, resolutions{"match"}, kernels;
+  std::vector<std::string> sets, levels{"2", "3", "4"}, resolutions{"match"}, kernels, precisions;
   double t = 0;
   int width = 1280, height = 720;
 };
@@ -96,6 +99,7 @@ Options parse_options(int argc, char** argv) {
     else if (arg == "--levels") o.levels = split(value(a, "--levels"));
     else if (arg == "--resolutions") o.resolutions = split(value(a, "--resolutions"));
     else if (arg == "--kernels") o.kernels = split(value(a, "--kernels"));
+    else if (arg == "--precisions") o.precisions = split(value(a, "--precisions"));
     else if (arg == "--out") o.out = value(a, "--out");
     else if (arg == "--t") {
       const std::string v = value(a, "--t");
@@ -109,7 +113,7 @@ Options parse_options(int argc, char** argv) {
         throw UsageError{"study", "--size must be WxH between 320x240 and 8192x8192, got '" + v + "'"};
     } else if (!arg.empty() && arg[0] == '-') {
       throw UsageError{"study", "unknown option '" + arg +
-                                    "' (options: --set, --levels, --resolutions, --kernels, --t, --out, --size)"};
+                                    "' (options: --set, --levels, --resolutions, --kernels, --precisions, --t, --out, --size)"};
     } else if (o.scene_path.empty()) {
       o.scene_path = arg;
     } else {
@@ -121,6 +125,9 @@ Options parse_options(int argc, char** argv) {
   for (const std::string& l : o.levels)
     if (l.size() != 1 || l[0] < '0' || l[0] > '5')
       throw UsageError{"study", "--levels takes mesh levels 0-5 separated by commas, got '" + l + "'"};
+  for (const std::string& p : o.precisions)
+    if (p != "double" && p != "single")
+      throw UsageError{"study", "--precisions takes double and single, got '" + p + "'"};
   for (std::string& k : o.kernels) {
     if (k == "2" || k == "3" || k == "4") k += "-point";
     if (k != "2-point" && k != "3-point" && k != "4-point")
@@ -135,20 +142,25 @@ Options parse_options(int argc, char** argv) {
   return o;
 }
 
-// The ladder: every level x resolution x kernel, each a valid scene (checked before anything runs).
+// The ladder: every level x resolution x kernel x precision, each a valid scene (checked before
+// anything runs).
 std::vector<Rung> ladder(const Options& o, const scene::Scene& base, double T) {
   std::vector<Rung> rungs;
   const std::vector<std::string> kernels = o.kernels.empty() ? std::vector<std::string>{base.kernel} : o.kernels;
+  const std::vector<std::string> precisions =
+      o.precisions.empty() ? std::vector<std::string>{base.precision} : o.precisions;
   for (const std::string& l : o.levels)
     for (const std::string& r : o.resolutions)
-      for (const std::string& k : kernels) {
+      for (const std::string& k : kernels)
+      for (const std::string& prec : precisions) {
         Rung g;
         g.level = l[0] - '0';
         g.resolution = r;
         g.kernel = k;
+        g.single = prec == "single";
         g.sets = o.sets;
         for (const std::string& s : std::vector<std::string>{"cell.mesh_level=" + l, "domain.resolution=" + (r == "match" ? "\"match\"" : r),
-                              "domain.kernel=\"" + k + "\"", "run.t_end=" + format("%.17g", T),
+                              "domain.kernel=\"" + k + "\"", "domain.precision=\"" + prec + "\"", "run.t_end=" + format("%.17g", T),
                               "run.output_every=" + format("%.17g", std::min(base.output_every, T / 20)),
                               std::string("run.snapshot_every=0")})
           g.sets.push_back(s);
@@ -162,8 +174,8 @@ std::vector<Rung> ladder(const Options& o, const scene::Scene& base, double T) {
         g.steps_per_tstar = u.steps_per_tstar;
         g.predicted = sim::default_cost_model.seconds_per_step(std::pow(double(u.n), 3), g.nodes, g.points) *
                       std::ceil(T * u.steps_per_tstar);
-        g.label = "L" + l + " R" + format("%.3g", g.R) + " " + k;
-        g.name = "L" + l + "_R" + format("%.3g", g.R) + "_" + k.substr(0, 1) + "pt";
+        g.label = "L" + l + " R" + format("%.3g", g.R) + " " + k + (g.single ? " single" : "");
+        g.name = "L" + l + "_R" + format("%.3g", g.R) + "_" + k.substr(0, 1) + "pt" + (g.single ? "_single" : "");
         rungs.push_back(g);
       }
   std::sort(rungs.begin(), rungs.end(), [](const Rung& a, const Rung& b) { return a.predicted < b.predicted; });
@@ -244,14 +256,20 @@ int study_cost(int argc, char** argv) {
   // The finest finished run is the reference of the errors.
   const Rung* fine = nullptr;
   for (const Rung& g : rungs)
-    if (g.ok() && (!fine || std::tie(g.nodes, g.n, g.points) > std::tie(fine->nodes, fine->n, fine->points))) fine = &g;
+    if (g.ok() && (!fine || std::make_tuple(g.nodes, g.n, g.points, !g.single) >
+                                std::make_tuple(fine->nodes, fine->n, fine->points, !fine->single)))
+      fine = &g;
   if (fine) compare(rungs, *fine, T);
 
-  // The cost model, fitted on every finished run, and judged on each with the others' fit.
+  // The cost model, fitted on every finished run, and judged on each with the others' fit. It
+  // has no term for the precision: with both in the ladder it is fitted on the double runs (the
+  // built-in model's), and the single ones are shown against it.
+  bool any_double = false;
+  for (const Rung& g : rungs) any_double = any_double || (g.ok() && !g.single);
   std::vector<study::Measurement> m;
   std::vector<Rung*> measured;
   for (Rung& g : rungs)
-    if (g.ok() && g.seconds_per_step > 0) {
+    if (g.ok() && g.seconds_per_step > 0 && (!any_double || !g.single)) {
       m.push_back({std::pow(double(g.n), 3), double(g.nodes), g.points, g.seconds_per_step});
       measured.push_back(&g);
     }
@@ -263,6 +281,8 @@ int study_cost(int argc, char** argv) {
       measured[k]->model = model->seconds_per_step(m[k].cells, m[k].nodes, m[k].kernel_points);
       measured[k]->loo = loo[k];
     }
+    for (Rung& g : rungs)  // the runs it was not fitted on (single precision beside double)
+      if (g.ok() && std::isnan(g.model)) g.model = model->seconds_per_step(std::pow(double(g.n), 3), g.nodes, g.points);
   }
 
   const std::optional<study::Published> pub = study::published_steady_D(base.shape, base.law, base.C, base.bending, base.G);
@@ -277,6 +297,10 @@ int study_cost(int argc, char** argv) {
   if (!o.kernels.empty()) {
     md << " --kernels ";
     for (std::size_t k = 0; k < o.kernels.size(); ++k) md << (k ? "," : "") << o.kernels[k].substr(0, 1);
+  }
+  if (!o.precisions.empty()) {
+    md << " --precisions ";
+    for (std::size_t k = 0; k < o.precisions.size(); ++k) md << (k ? "," : "") << o.precisions[k];
   }
   md << " --t " << T << "` on " << std::thread::hardware_concurrency() << " hardware threads.\n\n";
   md << table_markdown(rungs, fine, T, pub) << "\n";

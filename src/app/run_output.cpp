@@ -88,7 +88,7 @@ void RunOutput::sample(const sim::Simulation& run, bool snapshot) {
     return;
   }
   // Lattice velocities to units of gammadot R: the edge where units change.
-  sim::VelocitySlice v = sim::centre_slice(run.lattice());
+  sim::VelocitySlice v = run.visit_lattice([](const auto& l) { return sim::centre_slice(l); });
   for (double& c : v.u) c /= run.units().gammadot * R;
   writer_->snapshot(d.t_star, x, v.u.data());
 }

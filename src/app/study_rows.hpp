@@ -15,6 +15,7 @@ struct Rung {
   int level = 0;
   std::string resolution;  // "match" or a number
   std::string kernel;      // "2-point" ...
+  bool single = false;     // single-precision populations
   std::string name, label;
   std::vector<std::string> sets;
   double R = 0;

@@ -31,6 +31,7 @@ struct Macro {
 template <class T>
 class Lattice {
  public:
+  using value_type = T;  // the precision of populations and force field
   explicit Lattice(const Params& p);  // validates p; populations start at rest (rho = 1)
   Lattice(Lattice&&) noexcept = default;
   Lattice& operator=(Lattice&&) noexcept = default;

@@ -57,7 +57,7 @@ std::string choice(const Scene& s, const toml::node& n, const std::string& key, 
 const std::map<std::string, std::vector<std::string>> known = {
     {"cell", {"shape", "aspect", "law", "C", "bending", "area_modulus", "volume_modulus", "mesh_level", "theta0_deg", "y0"}},
     {"flow", {"G", "Re"}},
-    {"domain", {"box", "resolution", "kernel", "collision", "tau"}},
+    {"domain", {"box", "resolution", "kernel", "collision", "tau", "precision"}},
     {"run", {"t_end", "output_every", "snapshot_every"}},
     {"effects", {"disable"}},
 };
@@ -177,6 +177,7 @@ Scene parse(const std::string& text, const std::string& source, const std::vecto
   }
   if (auto n = get("domain", "kernel")) s.kernel = choice(s, *n, "domain.kernel", {"2-point", "3-point", "4-point"});
   if (auto n = get("domain", "collision")) s.collision = choice(s, *n, "domain.collision", {"bgk", "trt"});
+  if (auto n = get("domain", "precision")) s.precision = choice(s, *n, "domain.precision", {"double", "single"});
   if (auto n = get("domain", "tau")) {
     s.tau = number(s, *n, "domain.tau");
     if (!(s.tau > 0.5)) fail(s, *n, "domain.tau", "must be > 0.5, got " + std::to_string(s.tau));
@@ -282,7 +283,8 @@ std::string to_toml(const Scene& s) {
                              {"resolution", s.resolution},
                              {"kernel", s.kernel},
                              {"collision", s.collision},
-                             {"tau", s.tau}}},
+                             {"tau", s.tau},
+                             {"precision", s.precision}}},
       {"run", toml::table{{"t_end", s.t_end}, {"output_every", s.output_every}, {"snapshot_every", s.snapshot_every}}},
       {"effects", toml::table{{"disable", disable}}},
   };
@@ -312,6 +314,7 @@ sim::RunSetup run_setup(const Scene& s) {
   r.elastic = sim::has(s.effects, sim::Effect::elasticity);
   r.kernel = coupling::parse_kernel(s.kernel);
   r.collision = s.collision == "bgk" ? lattice::Collision::bgk : lattice::Collision::trt;
+  r.single = s.precision == "single";
   return r;
 }
 

@@ -8,7 +8,8 @@
 //             y0 (start off the centre plane towards the top wall, in R)
 //   [flow]    G, Re (a number or "auto")
 //   [domain]  box (edge in R), resolution (R in lattice units, or "match": mean mesh edge = 1),
-//             kernel = "2-point" | "3-point" | "4-point", collision = "bgk" | "trt", tau
+//             kernel = "2-point" | "3-point" | "4-point", collision = "bgk" | "trt", tau,
+//             precision = "double" | "single" (the populations and force field)
 //   [run]     t_end, output_every, snapshot_every (all in t*)
 //   [effects] disable = [ ... ]   (names in sim/effects.hpp)
 #include <stdexcept>
@@ -45,6 +46,7 @@ struct Scene {
   std::string kernel = "4-point";
   std::string collision = "trt";
   double tau = 1.0;
+  std::string precision = "double";
   // [run]
   double t_end = 10.0;
   double output_every = 0.05;

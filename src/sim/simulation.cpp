@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
+#include <variant>
 
 namespace rbcx::sim {
 
@@ -29,6 +31,9 @@ membrane::MembraneParams membrane_params(const RunSetup& s, const LatticeUnits& 
   return p;
 }
 
+using Fluid = std::variant<lattice::Lattice<double>, lattice::Lattice<float>>;
+using FluidSpreader = std::variant<coupling::Spreader<double>, coupling::Spreader<float>>;
+
 lattice::Params lattice_params(const RunSetup& s, const LatticeUnits& u) {
   lattice::Params p;
   p.nx = p.ny = p.nz = u.n;
@@ -39,6 +44,15 @@ lattice::Params lattice_params(const RunSetup& s, const LatticeUnits& u) {
   p.threads = s.threads;
   return p;
 }
+
+Fluid make_fluid(const RunSetup& s, const LatticeUnits& u) {
+  if (s.single) return Fluid(std::in_place_type<lattice::Lattice<float>>, lattice_params(s, u));
+  return Fluid(std::in_place_type<lattice::Lattice<double>>, lattice_params(s, u));
+}
+FluidSpreader make_spreader(const RunSetup& s) {
+  if (s.single) return FluidSpreader(std::in_place_type<coupling::Spreader<float>>, s.kernel);
+  return FluidSpreader(std::in_place_type<coupling::Spreader<double>>, s.kernel);
+}
 }  // namespace
 
 Simulation::Simulation(const RunSetup& s)
@@ -46,9 +60,9 @@ Simulation::Simulation(const RunSetup& s)
       units_(derive(s.flow)),
       cell_(build_cell(s)),
       membrane_(cell_.mesh, membrane_params(s, units_)),
-      lat_(lattice_params(s, units_)),
-      spreader_(s.kernel) {
-  lat_.init_shear();
+      lat_(make_fluid(s, units_)),
+      spreader_(make_spreader(s)) {
+  std::visit([](auto& l) { l.init_shear(); }, lat_);
   // The cell sits at the box centre, where u = gammadot y is zero (or y0 above it).
   const double c = 0.5 * (units_.n - 1);
   X_ = cell_.mesh.nodes.colwise() + Eigen::Vector3d(c, c + s.y0, c);
@@ -64,18 +78,23 @@ void Simulation::step() {
   // the positions can be passed as they are.
   membrane_.forces(X_, F_);
   const auto t1 = clock::now();
-  spreader_.spread(X_, F_, lat_);
+  std::visit(
+      [&](auto& lat) {
+        using T = typename std::decay_t<decltype(lat)>::value_type;
+        std::get<coupling::Spreader<T>>(spreader_).spread(X_, F_, lat);
+      },
+      lat_);
   const auto t2 = clock::now();
-  coupling::interpolate(lat_, X_, setup_.kernel, U_);
+  std::visit([&](const auto& lat) { coupling::interpolate(lat, X_, setup_.kernel, U_); }, lat_);
   // A node faster than a lattice spacing per step (or not finite) means the explicit coupling
   // has blown up; stop before it spreads into the state.
   Eigen::Index worst = 0;
   const double umax = U_.cols() ? U_.colwise().lpNorm<Eigen::Infinity>().maxCoeff(&worst) : 0.0;
-  if (!(umax <= 1.0)) throw Instability(lat_.steps(), static_cast<int>(worst), umax);
+  if (!(umax <= 1.0)) throw Instability(steps(), static_cast<int>(worst), umax);
   const auto t3 = clock::now();
   X_ += U_;
   const auto t4 = clock::now();
-  lat_.step();
+  std::visit([](auto& l) { l.step(); }, lat_);
   t_star_ += units_.gammadot;
   const auto t5 = clock::now();
   times_.membrane += seconds(t0, t1);
@@ -99,7 +118,8 @@ void Simulation::retune(const RunSetup& s) {
     throw std::invalid_argument("this change needs a restart of the cell (mesh, shape, theta0, box, resolution, tau, "
                                 "kernel or collision differ)");
   const LatticeUnits u = derive(s.flow);
-  lat_.set_wall_speed(u.wall_speed);  // validates the Mach number; throws before anything changes
+  if (s.single != o.single) throw std::invalid_argument("a change of domain.precision needs a restart of the cell");
+  std::visit([&](auto& l) { l.set_wall_speed(u.wall_speed); }, lat_);  // validates the Mach number first
   units_ = u;
   setup_ = s;
   membrane_ = membrane::Membrane(cell_.mesh, membrane_params(s, units_));
@@ -115,7 +135,7 @@ Diagnostics Simulation::diagnostics() const {
   d.area_rel = membrane::area(X_, cell_.mesh.triangles) / A0_;
   d.energy = membrane_.energy(X_);
   d.min_angle_deg = membrane::quality(X_, cell_.mesh.triangles).min_angle_deg;
-  d.lattice_mass = lat_.mass();
+  d.lattice_mass = visit_lattice([](const auto& l) { return l.mass(); });
   return d;
 }
 
@@ -125,17 +145,24 @@ namespace rbcx::sim {
 
 State Simulation::state() const {
   State s;
-  s.steps = lat_.steps();
+  s.steps = steps();
   s.t_star = t_star_;
   s.X = X_;
-  s.populations.assign(lat_.state(), lat_.state() + lat_.state_size());
+  visit_lattice([&](const auto& l) { s.populations.assign(l.state(), l.state() + l.state_size()); });
   return s;
 }
 
 void Simulation::restore(const State& s) {
   if (s.X.cols() != X_.cols()) throw std::invalid_argument("checkpoint has " + std::to_string(s.X.cols()) +
                                                            " membrane nodes, this setup " + std::to_string(X_.cols()));
-  lat_.restore_state(s.populations.data(), s.populations.size(), s.steps);
+  std::visit(
+      [&](auto& l) {
+        // Single-precision populations went into the checkpoint as doubles: exactly back.
+        using T = typename std::decay_t<decltype(l)>::value_type;
+        const std::vector<T> raw(s.populations.begin(), s.populations.end());
+        l.restore_state(raw.data(), raw.size(), s.steps);
+      },
+      lat_);
   X_ = s.X;
   t_star_ = s.t_star;
 }

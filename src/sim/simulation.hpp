@@ -10,6 +10,7 @@
 //   5. collide and stream with the force                              (seed eq. 1)
 #include <stdexcept>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "coupling/ib.hpp"
@@ -42,6 +43,7 @@ struct RunSetup {
   double y0 = 0.0;      // start above the centre plane, lattice spacings
   coupling::Kernel kernel = coupling::Kernel::four_point;
   lattice::Collision collision = lattice::Collision::trt;
+  bool single = false;  // single-precision populations and force field (domain.precision)
   int threads = 0;
 };
 
@@ -88,7 +90,9 @@ class Simulation {
   // std::invalid_argument saying a restart is needed. Applies from the next step on.
   void retune(const RunSetup& s);
 
-  long steps() const { return lat_.steps(); }
+  long steps() const {
+    return std::visit([](const auto& l) { return l.steps(); }, lat_);
+  }
   // t* = integral of gammadot dt: the sum over steps, since a retune may change gammadot.
   double t_star() const { return t_star_; }
   const RunSetup& setup() const { return setup_; }
@@ -99,7 +103,15 @@ class Simulation {
   const membrane::Cell& cell() const { return cell_; }
   const membrane::Points& positions() const { return X_; }  // lattice coordinates
   const membrane::Points& velocities() const { return U_; }  // of the last step, lattice units
-  const lattice::Lattice<double>& lattice() const { return lat_; }
+  // The fluid, in the precision of the setup: f is called with a const Lattice<double>& or
+  // Lattice<float>& (a generic lambda), and its result returned.
+  template <class F>
+  decltype(auto) visit_lattice(F&& f) const {
+    return std::visit(std::forward<F>(f), lat_);
+  }
+  double wall_speed() const {
+    return visit_lattice([](const auto& l) { return l.wall_speed(); });
+  }
   Diagnostics diagnostics() const;
   const StepTimes& times() const { return times_; }
 
@@ -108,8 +120,10 @@ class Simulation {
   LatticeUnits units_;
   membrane::Cell cell_;     // reference shape, centred at the origin
   membrane::Membrane membrane_;
-  lattice::Lattice<double> lat_;
-  coupling::Spreader<double> spreader_;
+  // Populations and force field in double or single precision; the membrane, the coupling's
+  // sums and the node positions stay double.
+  std::variant<lattice::Lattice<double>, lattice::Lattice<float>> lat_;
+  std::variant<coupling::Spreader<double>, coupling::Spreader<float>> spreader_;
   membrane::Points X_, F_, U_;
   double V0_ = 0, A0_ = 0;
   double t_star_ = 0;

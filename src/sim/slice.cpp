@@ -2,7 +2,8 @@
 
 namespace rbcx::sim {
 
-VelocitySlice centre_slice(const lattice::Lattice<double>& lat) {
+template <class T>
+VelocitySlice centre_slice(const lattice::Lattice<T>& lat) {
   const lattice::Params& p = lat.params();
   VelocitySlice s;
   s.nx = p.nx;
@@ -22,5 +23,8 @@ VelocitySlice centre_slice(const lattice::Lattice<double>& lat) {
     }
   return s;
 }
+
+template VelocitySlice centre_slice(const lattice::Lattice<double>&);
+template VelocitySlice centre_slice(const lattice::Lattice<float>&);
 
 }  // namespace rbcx::sim

@@ -17,6 +17,7 @@ struct VelocitySlice {
 // The plane z = (nz - 1)/2 (cell-centred coordinates): one lattice plane when nz is odd, the mean
 // of the two planes either side when it is even. Velocities are the lattice's macroscopic ones
 // (Guo: with the half-force correction of the force field last spread).
-VelocitySlice centre_slice(const lattice::Lattice<double>& lat);
+template <class T>
+VelocitySlice centre_slice(const lattice::Lattice<T>& lat);
 
 }  // namespace rbcx::sim

@@ -72,14 +72,15 @@ std::optional<Alarm> inspect(const Simulation& s, const WatchdogLimits& lim) {
                    coupling_advice(s, "the mesh folded: add bending (cell.bending, e.g. 0.01) or use a finer mesh (cell.mesh_level)")};
   }
   // Density around the cell: the cells its kernel reaches.
-  const lattice::Lattice<double>& lat = s.lattice();
-  const lattice::Params& p = lat.params();
   const Eigen::Vector3d lo = X.rowwise().minCoeff().array() - 3, hi = X.rowwise().maxCoeff().array() + 3;
   double worst = 0;
-  for (int z = std::max(0, int(std::floor(lo.z()))); z <= std::min(p.nz - 1, int(std::ceil(hi.z()))); ++z)
-    for (int y = std::max(0, int(std::floor(lo.y()))); y <= std::min(p.ny - 1, int(std::ceil(hi.y()))); ++y)
-      for (int x = std::max(0, int(std::floor(lo.x()))); x <= std::min(p.nx - 1, int(std::ceil(hi.x()))); ++x)
-        worst = std::max(worst, std::abs(lat.macro(x, y, z).rho - 1.0));
+  s.visit_lattice([&](const auto& lat) {
+    const lattice::Params& p = lat.params();
+    for (int z = std::max(0, int(std::floor(lo.z()))); z <= std::min(p.nz - 1, int(std::ceil(hi.z()))); ++z)
+      for (int y = std::max(0, int(std::floor(lo.y()))); y <= std::min(p.ny - 1, int(std::ceil(hi.y()))); ++y)
+        for (int x = std::max(0, int(std::floor(lo.x()))); x <= std::min(p.nx - 1, int(std::ceil(hi.x()))); ++x)
+          worst = std::max(worst, std::abs(lat.macro(x, y, z).rho - 1.0));
+  });
   if (!(worst <= lim.max_density_deviation))
     return Alarm{"density", step, -1, worst,
                  coupling_advice(s, "the fluid is compressed too much near the cell: lower flow.Re (or flow.G) so the lattice velocities fall")};

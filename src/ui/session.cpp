@@ -176,7 +176,7 @@ Frame Session::make_frame(long index) {
   s.box = scene_.box;
   if (sim::has(scene_.effects, sim::Effect::flow_field)) {
     // Lattice velocities to units of gammadot R, as in the results file.
-    sim::VelocitySlice v = sim::centre_slice(sim_->lattice());
+    sim::VelocitySlice v = sim_->visit_lattice([](const auto& l) { return sim::centre_slice(l); });
     for (double& x : v.u) x /= u.gammadot * R;
     s.flow.nx = v.nx;
     s.flow.ny = v.ny;

@@ -54,7 +54,7 @@ TEST(Session, TimelineGChangesTheWallSpeedFromExactlyThatStep) {
   std::vector<std::pair<double, double>> steps;  // (t* at the start of the step, wall speed)
   double t_before = 0;
   o.hooks.after_step = [&](const sim::Simulation& sim) {
-    steps.emplace_back(t_before, sim.lattice().wall_speed());
+    steps.emplace_back(t_before, sim.wall_speed());
     t_before = sim.t_star();
   };
   ui::Session s(scene, {}, o);
