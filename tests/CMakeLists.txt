@@ -57,11 +57,17 @@ set(RBCX_TEST_LIBS rbcx_scene)
 rbcx_test(test_rbc_validation validation
   sim/test_rbc_validation.cpp
   sim/test_jeffery.cpp)
+set(RBCX_TEST_LIBS rbcx_scene rbcx_io)
 rbcx_test(test_stability stability
   sim/test_stability.cpp)
 # Long cases, on demand only (`ctest -L long`; scripts/test leaves them out).
 rbcx_test(test_stability_long long
   sim/test_stability_long.cpp)
+foreach(t test_stability test_stability_long)
+  target_compile_definitions(${t} PRIVATE RBCX_BINARY="$<TARGET_FILE:rbcx>")
+  add_dependencies(${t} rbcx)
+endforeach()
+set(RBCX_TEST_LIBS rbcx_scene)
 rbcx_test(test_scene_fast fast
   scene/test_scene.cpp
   sim/test_single_precision.cpp)
