@@ -220,7 +220,7 @@ Scene parse(const std::string& text, const std::string& source, const std::vecto
   const double nu = (s.tau - 0.5) / 3.0;
   if (s.Re_auto)
     s.Re = std::min(re_auto_ceiling, max_membrane_stability * s.G * s.resolution / nu /
-                                         sim::area_stiffness(s.area_modulus + 0.75 * s.volume_modulus, s.resolution));
+                                         sim::area_stiffness(sim::breathing_modulus(s.area_modulus, s.volume_modulus), s.resolution));
 
   // Effects: derived from the content, then masked.
   using sim::Effect;
@@ -310,7 +310,7 @@ sim::RunSetup run_setup(const Scene& s) {
   r.C = s.C;
   r.area_modulus = sim::has(s.effects, sim::Effect::area_constraint) ? s.area_modulus : 0.0;
   r.volume_modulus = sim::has(s.effects, sim::Effect::volume_constraint) ? s.volume_modulus : 0.0;
-  r.flow.breathing_modulus = r.area_modulus + 0.75 * r.volume_modulus;  // the coupling's stability
+  r.flow.breathing_modulus = sim::breathing_modulus(r.area_modulus, r.volume_modulus);  // coupling stability
   r.elastic = sim::has(s.effects, sim::Effect::elasticity);
   r.kernel = coupling::parse_kernel(s.kernel);
   r.collision = s.collision == "bgk" ? lattice::Collision::bgk : lattice::Collision::trt;

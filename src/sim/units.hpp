@@ -43,6 +43,10 @@ struct LatticeUnits {
 // the factor 60 puts that limit at the same stability number, 0.5 x (200 / 170), as the rest.
 inline constexpr double area_mode_factor = 60.0;
 double area_stiffness(double area_modulus, double radius);
+// The breathing mode's modulus of the two global penalties (see Dimensionless::breathing_modulus).
+inline double breathing_modulus(double area_modulus, double volume_modulus) {
+  return area_modulus + 0.75 * volume_modulus;
+}
 
 // Throws std::invalid_argument naming the input and what is allowed.
 LatticeUnits derive(const Dimensionless& d);
