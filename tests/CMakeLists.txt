@@ -46,14 +46,12 @@ set(RBCX_TEST_LIBS rbcx_study rbcx_view rbcx_sim)
 rbcx_test(test_study_fast fast
   study/test_study.cpp)
 
-# The cost model against measured times: alone on the machine (RUN_SERIAL), one thread, and on
-# demand only (label long): a timing test, and on a shared 2-core machine the times drift by
-# +-30% between minutes (a CI run failed at -35% .. -44% where the same test had passed at
-# -16% .. +26%), so it does not gate CI.
+# The cost model against measured runs: fit and check runs interleaved in one process (the
+# machine's drift hits both alike), alone on the machine (RUN_SERIAL), one thread.
 add_executable(test_cost_model study/test_cost_model.cpp)
 target_link_libraries(test_cost_model PRIVATE GTest::gtest_main rbcx_scene rbcx_study)
 rbcx_target_defaults(test_cost_model)
-gtest_discover_tests(test_cost_model PROPERTIES LABELS long RUN_SERIAL TRUE ENVIRONMENT OMP_NUM_THREADS=1
+gtest_discover_tests(test_cost_model PROPERTIES LABELS validation RUN_SERIAL TRUE ENVIRONMENT OMP_NUM_THREADS=1
                      DISCOVERY_TIMEOUT 60)
 
 set(RBCX_TEST_LIBS rbcx_scene)
