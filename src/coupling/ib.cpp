@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace rbcx::coupling {
 
@@ -167,9 +168,54 @@ void interpolate(const lattice::Lattice<T>& lat, const Points& X, Kernel k, Poin
   }
 }
 
+template <class T>
+void interpolate_kept(const lattice::Lattice<T>& lat, const Points& X, Kernel k, Points& U) {
+  const lattice::Params& p = lat.params();
+  U.resize(3, X.cols());
+  const int n = width(k);
+  const std::size_t pitch = lat.row_pitch();
+  bool missing = false;
+  // Per node: its n x n stencil rows, each read at n consecutive x (wrapped at the boundary).
+#pragma omp parallel for schedule(static) reduction(|| : missing)
+  for (Eigen::Index i = 0; i < X.cols(); ++i) {
+    const Stencil3 s3 = stencil3(k, X, i);
+    const int x0 = s3.s[0].i0;
+    const bool no_wrap = x0 >= 0 && x0 + n <= p.nx;
+    double sum[3] = {0, 0, 0};
+    for (int c = 0; c < n; ++c) {
+      const int z = wrap(s3.s[2].i0 + c, p.nz);
+      for (int b = 0; b < n; ++b) {
+        int y = s3.s[1].i0 + b;
+        if (p.walls && (y < 0 || y >= p.ny)) continue;  // beyond a wall: dropped, as in spreading
+        y = wrap(y, p.ny);
+        const T* row = lat.kept_velocity_row(y, z);
+        if (!row) {
+          missing = true;
+          continue;
+        }
+        const double wyz = s3.s[1].w[b] * s3.s[2].w[c];
+        for (int a = 0; a < n; ++a) {
+          const std::size_t x = static_cast<std::size_t>(no_wrap ? x0 + a : wrap(x0 + a, p.nx));
+          const double wt = s3.s[0].w[a] * wyz;
+          sum[0] += wt * static_cast<double>(row[x]);
+          sum[1] += wt * static_cast<double>(row[pitch + x]);
+          sum[2] += wt * static_cast<double>(row[2 * pitch + x]);
+        }
+      }
+    }
+    U(0, i) = sum[0];
+    U(1, i) = sum[1];
+    U(2, i) = sum[2];
+  }
+  if (missing)
+    throw std::logic_error("interpolate_kept: a stencil reaches a row the last step kept no velocity for");
+}
+
 template class Spreader<double>;
 template class Spreader<float>;
 template void interpolate<double>(const lattice::Lattice<double>&, const Points&, Kernel, Points&);
 template void interpolate<float>(const lattice::Lattice<float>&, const Points&, Kernel, Points&);
+template void interpolate_kept<double>(const lattice::Lattice<double>&, const Points&, Kernel, Points&);
+template void interpolate_kept<float>(const lattice::Lattice<float>&, const Points&, Kernel, Points&);
 
 }  // namespace rbcx::coupling

@@ -35,4 +35,12 @@ class Spreader {
 template <class T>
 void interpolate(const lattice::Lattice<T>& lat, const Points& X, Kernel k, Points& U);
 
+// The same interpolation from the velocity the last lattice step kept (Lattice::
+// kept_velocity_row): the velocity of the state before that step, the one interpolate() would
+// have read then, without reading the populations again. X must be the positions the force was
+// spread from (so every stencil lies in the rows that kept it); throws std::logic_error if a
+// stencil reaches a row without a kept velocity.
+template <class T>
+void interpolate_kept(const lattice::Lattice<T>& lat, const Points& X, Kernel k, Points& U);
+
 }  // namespace rbcx::coupling

@@ -99,8 +99,15 @@ template <int K, class T, Forcing Fm, bool HasForce>
   h[j] += dp - dm;
 }
 
+// The velocity a collision used: the Guo velocity (sum c h + F/2) / rho, or sum c h / rho (Luo);
+// the immersed boundary interpolates it (reference notes 6.6), so the sweep can hand it out.
+template <class T>
+struct CellVelocity {
+  T x, y, z;
+};
+
 template <class T, Forcing Fm, bool HasForce, int... K>
-[[gnu::always_inline]] inline void collide_impl(T* h, T fx, T fy, T fz, const Rates<T>& r,
+[[gnu::always_inline]] inline CellVelocity<T> collide_impl(T* h, T fx, T fy, T fz, const Rates<T>& r,
                                                 std::integer_sequence<int, K...>) {
   // Moments from pair sums and differences: c_j = -c_i within a pair.
   T drho = h[0];
@@ -138,14 +145,15 @@ template <class T, Forcing Fm, bool HasForce, int... K>
   const ClassFactors<T> diag = class_factors<T>(d3q19::w[7], drho, rho, uF, r);
   // Pairs 0-2 are the axis directions (w = 1/18), pairs 3-8 the diagonals (w = 1/36).
   (relax_pair<K, T, Fm, HasForce>(h, ux, uy, uz, usq, fx, fy, fz, K < 3 ? axis : diag, r), ...);
+  return {ux, uy, uz};
 }
 }  // namespace detail
 
 // Relaxes the 19 shifted populations of one cell in place; (fx, fy, fz) is the body-force
-// density at the cell (ignored unless HasForce).
+// density at the cell (ignored unless HasForce). Returns the velocity of the pre-collision state.
 template <class T, Forcing Fm, bool HasForce>
-[[gnu::always_inline]] inline void collide(T* h, T fx, T fy, T fz, const Rates<T>& r) {
-  detail::collide_impl<T, Fm, HasForce>(h, fx, fy, fz, r, std::make_integer_sequence<int, 9>{});
+[[gnu::always_inline]] inline detail::CellVelocity<T> collide(T* h, T fx, T fy, T fz, const Rates<T>& r) {
+  return detail::collide_impl<T, Fm, HasForce>(h, fx, fy, fz, r, std::make_integer_sequence<int, 9>{});
 }
 
 }  // namespace rbcx::lattice

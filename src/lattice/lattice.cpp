@@ -128,25 +128,37 @@ void Lattice<T>::set_uniform_force(double fx, double fy, double fz) {
     T* F = force(a);
     for (std::size_t k = 0; k < stored_; ++k) F[k] = T(v[a]);
   }
-  forced_rows_.clear();
+  row_slot_.clear();
+  velocity_kept_ = false;
 }
 
 template <class T>
 void Lattice<T>::clear_force() {
   std::memset(force_.get(), 0, 3 * stride_ * sizeof(T));
-  forced_rows_.clear();
+  row_slot_.clear();
+  velocity_kept_ = false;
 }
 
 template <class T>
 void Lattice<T>::set_force_rows(int y0, int y1, int z0, int z1) {
-  forced_rows_.assign(static_cast<std::size_t>(p_.ny) * p_.nz, 0);
+  row_slot_.assign(static_cast<std::size_t>(p_.ny) * p_.nz, -1);
   if (z1 - z0 + 1 >= p_.nz) z0 = 0, z1 = p_.nz - 1;
   y0 = std::max(y0, 0);
   y1 = std::min(y1, p_.ny - 1);
+  int slots = 0;
   for (int zu = z0; zu <= z1; ++zu) {
     const int z = ((zu % p_.nz) + p_.nz) % p_.nz;
-    for (int y = y0; y <= y1; ++y) forced_rows_[static_cast<std::size_t>(y) + static_cast<std::size_t>(p_.ny) * z] = 1;
+    for (int y = y0; y <= y1; ++y) row_slot_[static_cast<std::size_t>(y) + static_cast<std::size_t>(p_.ny) * z] = slots++;
   }
+  velocity_.resize(3 * pitch_ * static_cast<std::size_t>(slots));
+  velocity_kept_ = false;
+}
+
+template <class T>
+const T* Lattice<T>::kept_velocity_row(int y, int z) const {
+  if (!velocity_kept_ || y < 0 || y >= p_.ny || z < 0 || z >= p_.nz) return nullptr;
+  const int s = row_slot_[static_cast<std::size_t>(y) + static_cast<std::size_t>(p_.ny) * z];
+  return s < 0 ? nullptr : velocity_.data() + 3 * pitch_ * static_cast<std::size_t>(s);
 }
 
 template <class T>
@@ -259,6 +271,7 @@ void Lattice<T>::restore_state(const T* data, std::size_t n, long steps) {
                                 std::to_string(state_size()) + ")");
   std::copy_n(data, n, f_.get());
   steps_ = steps;
+  velocity_kept_ = false;
 }
 
 template <class T>
@@ -274,7 +287,8 @@ void Lattice<T>::step() {
   SweepArgs<T> a;
   a.f = f_.get();
   a.force = force_ ? force_.get() : nullptr;
-  a.forced_rows = forced_rows_.empty() ? nullptr : forced_rows_.data();
+  a.row_slot = row_slot_.empty() ? nullptr : row_slot_.data();
+  a.velocity = row_slot_.empty() ? nullptr : velocity_.data();
   a.stride = stride_;
   a.first = first_;
   a.pitch = pitch_;
@@ -288,6 +302,7 @@ void Lattice<T>::step() {
   a.threads = threads_;
   a.odd = steps_ % 2 == 1;
   sweep(a);
+  velocity_kept_ = a.velocity != nullptr && a.force != nullptr;
   ++steps_;
 }
 

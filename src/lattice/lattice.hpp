@@ -74,6 +74,13 @@ class Lattice {
   // the force arrays. The immersed boundary's force lives in the cell's block, a few percent of
   // the box. Until the next call; set_uniform_force and clear_force reset it to every row.
   void set_force_rows(int y0, int y1, int z0, int z1);
+  // The velocity that the last step's collisions used in the rows set_force_rows named (the
+  // Guo velocity (sum c f + F/2) / rho of the state before that step, as macro() gave it then):
+  // three rows of values from x = 0, u_x, then u_y at + row_pitch(), then u_z; null for other
+  // rows, or when no step has run since set_force_rows. The immersed boundary interpolates it
+  // instead of reading 19 populations per cell again.
+  const T* kept_velocity_row(int y, int z) const;
+  std::size_t row_pitch() const { return pitch_; }
 
   void step();
   void run(long n) {
@@ -123,7 +130,10 @@ class Lattice {
   std::size_t stride_ = 0;  // elements between direction arrays (padded against cache aliasing)
   Buffer f_;                // 19 * stride_ shifted populations h_i = f_i - w_i
   Buffer force_;            // 3 * stride_ force density, or empty
-  std::vector<unsigned char> forced_rows_;  // per row: may carry force; empty = every row
+  std::vector<int> row_slot_;  // per row: -1 = no force, else its slot in velocity_; empty =
+                               // every row may carry force
+  std::vector<T> velocity_;    // 3 rows of pitch_ per slot: see kept_velocity_row
+  bool velocity_kept_ = false;
   long steps_ = 0;
   int threads_ = 1;
 };
@@ -133,6 +143,7 @@ template <class F>
 void Lattice<T>::init_velocity(F&& u) {
   using namespace d3q19;
   steps_ = 0;
+  velocity_kept_ = false;
   for (int z = 0; z < p_.nz; ++z)
     for (int y = 0; y < p_.ny; ++y)
       for (int x = 0; x < p_.nx; ++x) {

@@ -30,9 +30,11 @@ inline int wrap(int a, int n) { return a < 0 ? a + n : (a >= n ? a - n : a); }
 
 // Relaxes cells 0 <= x < nx of one row. src/dst: per direction, the (row, x-shift) pointer the
 // value comes from / goes to; add_src/add_dst carry Ladd's wall term (only in wall rows).
-template <class T, Forcing Fm, bool HasForce, bool Wall>
+// Keep: the velocity each collision used goes to U (3 rows, pitch apart), for the immersed
+// boundary's interpolation, which then does not read the populations again.
+template <class T, Forcing Fm, bool HasForce, bool Wall, bool Keep = false>
 void relax_row(int nx, const T* const* src, T* const* dst, const T* add_src, const T* add_dst, const T* Fx,
-               const T* Fy, const T* Fz, const Rates<T>& r) {
+               const T* Fy, const T* Fz, const Rates<T>& r, T* U = nullptr, std::size_t pitch = 0) {
   // Each cell reads and writes only its own 19 elements (the AA pattern's point), so the
   // iterations are independent.
 #pragma GCC ivdep
@@ -46,7 +48,12 @@ void relax_row(int nx, const T* const* src, T* const* dst, const T* add_src, con
       fy = Fy[x];
       fz = Fz[x];
     }
-    collide<T, Fm, HasForce>(h, fx, fy, fz, r);
+    const auto u = collide<T, Fm, HasForce>(h, fx, fy, fz, r);
+    if constexpr (Keep) {
+      U[x] = u.x;
+      U[pitch + x] = u.y;
+      U[2 * pitch + x] = u.z;
+    }
 #pragma GCC unroll 19
     for (int i = 0; i < Q; ++i) dst[i][x] = Wall ? h[i] + add_dst[i] : h[i];
   }
@@ -141,12 +148,20 @@ void sweep_impl(const SweepArgs<T>& a) {
       Fz = a.force + 2 * stride + here;
     }
     // A row the force field leaves at zero takes the unforced update: three arrays fewer to
-    // read (most of the box, when the force is a cell's).
-    if (HasForce && a.forced_rows && !a.forced_rows[row]) {
+    // read (most of the box, when the force is a cell's). A forced row with a slot keeps the
+    // velocity its collisions used.
+    const int slot = a.row_slot ? a.row_slot[row] : 0;
+    T* U = a.row_slot && a.velocity && slot >= 0 ? a.velocity + 3 * pitch * static_cast<std::size_t>(slot) : nullptr;
+    if (HasForce && slot < 0) {
       if (wall_row)
         relax_row<T, Fm, false, true>(nx, src, dst, add_src, add_dst, nullptr, nullptr, nullptr, a.rates);
       else
         relax_row<T, Fm, false, false>(nx, src, dst, add_src, add_dst, nullptr, nullptr, nullptr, a.rates);
+    } else if (U) {
+      if (wall_row)
+        relax_row<T, Fm, HasForce, true, true>(nx, src, dst, add_src, add_dst, Fx, Fy, Fz, a.rates, U, pitch);
+      else
+        relax_row<T, Fm, HasForce, false, true>(nx, src, dst, add_src, add_dst, Fx, Fy, Fz, a.rates, U, pitch);
     } else if (wall_row) {
       relax_row<T, Fm, HasForce, true>(nx, src, dst, add_src, add_dst, Fx, Fy, Fz, a.rates);
     } else {

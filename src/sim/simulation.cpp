@@ -85,23 +85,27 @@ void Simulation::step() {
       },
       lat_);
   const auto t2 = clock::now();
-  std::visit([&](const auto& lat) { coupling::interpolate(lat, X_, setup_.kernel, U_); }, lat_);
-  // A node faster than a lattice spacing per step (or not finite) means the explicit coupling
-  // has blown up; stop before it spreads into the state.
-  Eigen::Index worst = 0;
-  const double umax = U_.cols() ? U_.colwise().lpNorm<Eigen::Infinity>().maxCoeff(&worst) : 0.0;
-  if (!(umax <= 1.0)) throw Instability(steps(), static_cast<int>(worst), umax);
-  const auto t3 = clock::now();
-  X_ += U_;
-  const auto t4 = clock::now();
+  // The lattice step keeps the velocity its collisions used in the force's rows: the Guo
+  // velocity of the state before the step, with the force just spread (reference notes 6.6,
+  // step 3). Interpolating it after the step moves the nodes exactly as interpolating before
+  // would, without reading the populations of the membrane's cells a second time.
   std::visit([](auto& l) { l.step(); }, lat_);
   t_star_ += units_.gammadot;
+  const auto t3 = clock::now();
+  std::visit([&](const auto& lat) { coupling::interpolate_kept(lat, X_, setup_.kernel, U_); }, lat_);
+  // A node faster than a lattice spacing per step (or not finite) means the explicit coupling
+  // has blown up; stop before the nodes move.
+  Eigen::Index worst = 0;
+  const double umax = U_.cols() ? U_.colwise().lpNorm<Eigen::Infinity>().maxCoeff(&worst) : 0.0;
+  if (!(umax <= 1.0)) throw Instability(steps() - 1, static_cast<int>(worst), umax);  // the step just run
+  const auto t4 = clock::now();
+  X_ += U_;
   const auto t5 = clock::now();
   times_.membrane += seconds(t0, t1);
   times_.spread += seconds(t1, t2);
-  times_.interpolate += seconds(t2, t3);
-  times_.move += seconds(t3, t4);
-  times_.lattice += seconds(t4, t5);
+  times_.lattice += seconds(t2, t3);
+  times_.interpolate += seconds(t3, t4);
+  times_.move += seconds(t4, t5);
 }
 
 void Simulation::run_to(double t) {

@@ -129,3 +129,55 @@ TEST(ImmersedBoundary, SpreadForceReachesTheFluidMomentumExactly) {
   const auto j = lat.momentum();
   for (int a = 0; a < 3; ++a) EXPECT_NEAR(j[a], 3.0 * F(a, 0), 1e-15);
 }
+
+// The coupled step interpolates the velocity the lattice step kept (Lattice::kept_velocity_row)
+// instead of the populations: it must be the velocity interpolate() reads before that step, in
+// a sheared channel with walls, near the x and z wrap and next to a wall, for every kernel, and
+// a stencil outside the rows the force reached is an error, not a silent zero.
+template <class T>
+void kept_matches_populations(double tol) {
+  for (Kernel k : kernels) {
+    lattice::Params p;
+    p.nx = 20;
+    p.ny = 18;
+    p.nz = 16;
+    p.tau = 0.9;
+    p.wall_speed = 0.04;
+    p.force_field = true;
+    lattice::Lattice<T> lat(p);
+    lat.init_shear();
+    Points X(3, 5), F(3, 5);
+    X << 0.3, 8.0, 19.6, 7.25, 10.1,  //
+        4.4, 7.5, 9.9, 16.8, 0.6,       //
+        2.2, 15.6, 8.0, 0.4, 7.7;
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> f(-1e-3, 1e-3);
+    for (Eigen::Index i = 0; i < F.size(); ++i) F.data()[i] = f(rng);
+    Spreader<T> sp(k);
+    // Two steps, so both parities of the AA pattern keep the velocity.
+    for (int step = 0; step < 2; ++step) {
+      sp.spread(X, F, lat);
+      Points before, kept;
+      interpolate(lat, X, k, before);
+      lat.step();
+      interpolate_kept(lat, X, k, kept);
+      for (Eigen::Index i = 0; i < X.cols(); ++i)
+        for (int a = 0; a < 3; ++a)
+          EXPECT_NEAR(kept(a, i), before(a, i), tol) << name(k) << " node " << i << " step " << step;
+    }
+    // One node spread, then a position 8 planes away: rows without a kept velocity.
+    Points one(3, 1), f1(3, 1), far(3, 1), U;
+    one << 10.2, 9.1, 4.3;
+    f1 << 1e-4, 0, 0;
+    far << 10.2, 9.1, 12.3;
+    sp.spread(one, f1, lat);
+    lat.step();
+    EXPECT_NO_THROW(interpolate_kept(lat, one, k, U));
+    EXPECT_THROW(interpolate_kept(lat, far, k, U), std::logic_error) << name(k);
+  }
+}
+
+TEST(ImmersedBoundary, KeptVelocityIsTheVelocityBeforeTheStep) {
+  kept_matches_populations<double>(1e-15);
+  kept_matches_populations<float>(1e-7);
+}
