@@ -12,10 +12,6 @@ inline int wrap(int a, int n) {
   return a < 0 ? a + n : a;
 }
 
-// The 3-D stencil of one node: per axis the first node and the weights.
-struct Stencil3 {
-  Stencil1D s[3];
-};
 inline Stencil3 stencil3(Kernel k, const Points& X, Eigen::Index i) {
   return {{stencil(k, X(0, i)), stencil(k, X(1, i)), stencil(k, X(2, i))}};
 }
@@ -28,14 +24,24 @@ void Spreader<T>::spread(const Points& X, const Points& F, lattice::Lattice<T>& 
   T* fy = lat.force(1);
   T* fz = lat.force(2);
   auto cell_y = [&](int y) { return p.walls ? y : wrap(y, p.ny); };
-  // Clear the block the last call wrote.
+  // Clear the block the last call wrote, row by row: one contiguous run of x per row unless
+  // the block crosses the x boundary.
+  const bool block_inside_x = lo_[0] >= 0 && hi_[0] < p.nx;
   for (int z = lo_[2]; z <= hi_[2]; ++z)
     for (int y = lo_[1]; y <= hi_[1]; ++y) {
       const int yy = cell_y(y);
       if (yy < 0 || yy >= p.ny) continue;
-      for (int x = lo_[0]; x <= hi_[0]; ++x) {
-        const std::size_t cell = lat.index(wrap(x, p.nx), yy, wrap(z, p.nz));
-        fx[cell] = fy[cell] = fz[cell] = T(0);
+      const std::size_t row = lat.index(0, yy, wrap(z, p.nz));
+      if (block_inside_x) {
+        const std::size_t len = static_cast<std::size_t>(hi_[0] - lo_[0] + 1);
+        std::fill_n(fx + row + lo_[0], len, T(0));
+        std::fill_n(fy + row + lo_[0], len, T(0));
+        std::fill_n(fz + row + lo_[0], len, T(0));
+      } else {
+        for (int x = lo_[0]; x <= hi_[0]; ++x) {
+          const std::size_t cell = row + static_cast<std::size_t>(wrap(x, p.nx));
+          fx[cell] = fy[cell] = fz[cell] = T(0);
+        }
       }
     }
   const Eigen::Index nodes = X.cols();
@@ -45,46 +51,61 @@ void Spreader<T>::spread(const Points& X, const Points& F, lattice::Lattice<T>& 
     return;
   }
   const int n = width(kernel_);
-  // Scratch kept between calls: a fresh allocation of this size each step is a fresh mmap whose
-  // pages the kernel zeroes (measured: 7% of a level-4 step).
-  // (The parallel loops below see these through plain references, so every OpenMP thread uses
-  // the calling thread's buffers, not its own thread_local copies.)
-  thread_local std::vector<Stencil3> st_scratch;
-  std::vector<Stencil3>& st = st_scratch;
+  // Members, not locals: a fresh allocation of this size each step is a fresh mmap whose pages
+  // the kernel zeroes (measured: 7% of a level-4 step).
+  std::vector<Stencil3>& st = st_;
   st.resize(static_cast<std::size_t>(nodes));
+  // 12 kernel evaluations per node, square roots among them: worth both threads.
+#pragma omp parallel for schedule(static)
   for (Eigen::Index i = 0; i < nodes; ++i) st[i] = stencil3(kernel_, X, i);
+  // The block from the nodes' bounding box: the first node of a stencil is monotone in s.
+  const Eigen::Vector3d xlo = X.rowwise().minCoeff(), xhi = X.rowwise().maxCoeff();
   for (int a = 0; a < 3; ++a) {
-    lo_[a] = st[0].s[a].i0;
-    hi_[a] = st[0].s[a].i0 + n - 1;
-    for (const Stencil3& s3 : st) {
-      lo_[a] = std::min(lo_[a], s3.s[a].i0);
-      hi_[a] = std::max(hi_[a], s3.s[a].i0 + n - 1);
-    }
+    lo_[a] = stencil_first(kernel_, xlo[a]);
+    hi_[a] = stencil_first(kernel_, xhi[a]) + n - 1;
   }
-  // Each unwrapped z-plane of the block gathers the nodes that reach it, in node order.
-  // (A block deeper than the box would map two planes onto one cell: then one thread does all.)
+  // Nodes sorted by the first plane of their stencil (a stable counting sort): a plane then
+  // visits only the nodes of the n buckets that reach it, not every node.
   const int z0 = lo_[2], planes = hi_[2] - lo_[2] + 1;
+  std::vector<int>& start = plane_start_;
+  std::vector<int>& by_plane = by_plane_;
+  start.assign(static_cast<std::size_t>(planes) + 1, 0);
+  for (const Stencil3& s3 : st) ++start[static_cast<std::size_t>(s3.s[2].i0 - z0) + 1];
+  for (int q = 0; q < planes; ++q) start[q + 1] += start[q];
+  by_plane.resize(static_cast<std::size_t>(nodes));
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (Eigen::Index i = 0; i < nodes; ++i) by_plane[fill[st[i].s[2].i0 - z0]++] = static_cast<int>(i);
+  }
+  // Each unwrapped z-plane of the block sums the nodes that reach it, bucket by bucket in node
+  // order: one thread per plane, so the sums are the same for any thread count. (A block deeper
+  // than the box would map two planes onto one cell: then one thread does all.)
 #pragma omp parallel for schedule(static) if (planes <= p.nz)
   for (int zp = 0; zp < planes; ++zp) {
-    const int zu = z0 + zp, z = wrap(zu, p.nz);
-    for (Eigen::Index i = 0; i < nodes; ++i) {
-      const Stencil3& s3 = st[i];
-      const int c = zu - s3.s[2].i0;
-      if (c < 0 || c >= n) continue;
-      const double f0 = F(0, i), f1 = F(1, i), f2 = F(2, i);
-      const int x0 = s3.s[0].i0;
-      const bool no_wrap = x0 >= 0 && x0 + n <= p.nx;  // all but stencils across the x boundary
-      for (int b = 0; b < n; ++b) {
-        const int y = cell_y(s3.s[1].i0 + b);
-        if (y < 0 || y >= p.ny) continue;
-        const double wyz = s3.s[1].w[b] * s3.s[2].w[c];
-        const std::size_t row = lat.index(0, y, z);
-        for (int a = 0; a < n; ++a) {
-          const double wt = s3.s[0].w[a] * wyz;
-          const std::size_t cell = row + static_cast<std::size_t>(no_wrap ? x0 + a : wrap(x0 + a, p.nx));
-          fx[cell] += T(wt * f0);
-          fy[cell] += T(wt * f1);
-          fz[cell] += T(wt * f2);
+    const int z = wrap(z0 + zp, p.nz);
+    for (int c = n - 1; c >= 0; --c) {
+      const int q = zp - c;  // bucket whose stencils reach this plane at their c-th plane
+      if (q < 0 || q >= planes) continue;
+      for (int k = start[q]; k < start[q + 1]; ++k) {
+        const int i = by_plane[k];
+        const Stencil3& s3 = st[i];
+        const double wz = s3.s[2].w[c];
+        const double f0 = F(0, i) * wz, f1 = F(1, i) * wz, f2 = F(2, i) * wz;
+        const int x0 = s3.s[0].i0;
+        const bool no_wrap = x0 >= 0 && x0 + n <= p.nx;  // all but stencils across the x boundary
+        for (int b = 0; b < n; ++b) {
+          const int y = cell_y(s3.s[1].i0 + b);
+          if (y < 0 || y >= p.ny) continue;
+          const double wy = s3.s[1].w[b];
+          const double g0 = f0 * wy, g1 = f1 * wy, g2 = f2 * wy;
+          const std::size_t row = lat.index(0, y, z);
+          for (int a = 0; a < n; ++a) {
+            const double wx = s3.s[0].w[a];
+            const std::size_t cell = row + static_cast<std::size_t>(no_wrap ? x0 + a : wrap(x0 + a, p.nx));
+            fx[cell] += T(wx * g0);
+            fy[cell] += T(wx * g1);
+            fz[cell] += T(wx * g2);
+          }
         }
       }
     }
@@ -169,16 +190,18 @@ void interpolate(const lattice::Lattice<T>& lat, const Points& X, Kernel k, Poin
 }
 
 template <class T>
-void interpolate_kept(const lattice::Lattice<T>& lat, const Points& X, Kernel k, Points& U) {
+void interpolate_kept(const lattice::Lattice<T>& lat, const Spreader<T>& sp, Points& U) {
   const lattice::Params& p = lat.params();
-  U.resize(3, X.cols());
-  const int n = width(k);
+  const std::vector<Stencil3>& st = sp.stencils();
+  const Eigen::Index nodes = static_cast<Eigen::Index>(st.size());
+  U.resize(3, nodes);
+  const int n = width(sp.kernel());
   const std::size_t pitch = lat.row_pitch();
   bool missing = false;
   // Per node: its n x n stencil rows, each read at n consecutive x (wrapped at the boundary).
 #pragma omp parallel for schedule(static) reduction(|| : missing)
-  for (Eigen::Index i = 0; i < X.cols(); ++i) {
-    const Stencil3 s3 = stencil3(k, X, i);
+  for (Eigen::Index i = 0; i < nodes; ++i) {
+    const Stencil3& s3 = st[static_cast<std::size_t>(i)];
     const int x0 = s3.s[0].i0;
     const bool no_wrap = x0 >= 0 && x0 + n <= p.nx;
     double sum[3] = {0, 0, 0};
@@ -215,7 +238,7 @@ template class Spreader<double>;
 template class Spreader<float>;
 template void interpolate<double>(const lattice::Lattice<double>&, const Points&, Kernel, Points&);
 template void interpolate<float>(const lattice::Lattice<float>&, const Points&, Kernel, Points&);
-template void interpolate_kept<double>(const lattice::Lattice<double>&, const Points&, Kernel, Points&);
-template void interpolate_kept<float>(const lattice::Lattice<float>&, const Points&, Kernel, Points&);
+template void interpolate_kept<double>(const lattice::Lattice<double>&, const Spreader<double>&, Points&);
+template void interpolate_kept<float>(const lattice::Lattice<float>&, const Spreader<float>&, Points&);
 
 }  // namespace rbcx::coupling

@@ -17,16 +17,25 @@ using membrane::Points;
 // (seed eq. 8: f(x) = sum_s F_s delta(x - X_s), dx = 1). Remembers the block of cells it wrote,
 // so the next call clears only those instead of the whole field. Parallel over z-planes, each
 // plane summing its nodes in node order: the same sums for any thread count.
+// The 3-D stencil of one node: per axis the first lattice node and the weights.
+struct Stencil3 {
+  Stencil1D s[3];
+};
+
 template <class T>
 class Spreader {
  public:
   explicit Spreader(Kernel k) : kernel_(k) {}
   void spread(const Points& X, const Points& F, lattice::Lattice<T>& lat);
   Kernel kernel() const { return kernel_; }
+  // The nodes' stencils of the last spread (interpolate_kept reuses them).
+  const std::vector<Stencil3>& stencils() const { return st_; }
 
  private:
   Kernel kernel_;
   int lo_[3] = {0, 0, 0}, hi_[3] = {-1, -1, -1};  // last block written (unwrapped, inclusive)
+  std::vector<Stencil3> st_;                      // per node, kept between calls (no realloc)
+  std::vector<int> plane_start_, by_plane_;       // nodes sorted by their first z-plane
 };
 
 // Interpolates the lattice velocity (the Guo velocity, including the half-force shift of the
@@ -36,11 +45,11 @@ template <class T>
 void interpolate(const lattice::Lattice<T>& lat, const Points& X, Kernel k, Points& U);
 
 // The same interpolation from the velocity the last lattice step kept (Lattice::
-// kept_velocity_row): the velocity of the state before that step, the one interpolate() would
-// have read then, without reading the populations again. X must be the positions the force was
-// spread from (so every stencil lies in the rows that kept it); throws std::logic_error if a
-// stencil reaches a row without a kept velocity.
+// kept_velocity_row), at the positions `sp` last spread from: the velocity of the state before
+// that step, the one interpolate() would have read then, without reading the populations
+// again. Throws std::logic_error if a stencil reaches a row without a kept velocity (the
+// lattice stepped since another spread, or was never stepped).
 template <class T>
-void interpolate_kept(const lattice::Lattice<T>& lat, const Points& X, Kernel k, Points& U);
+void interpolate_kept(const lattice::Lattice<T>& lat, const Spreader<T>& sp, Points& U);
 
 }  // namespace rbcx::coupling

@@ -92,7 +92,12 @@ void Simulation::step() {
   std::visit([](auto& l) { l.step(); }, lat_);
   t_star_ += units_.gammadot;
   const auto t3 = clock::now();
-  std::visit([&](const auto& lat) { coupling::interpolate_kept(lat, X_, setup_.kernel, U_); }, lat_);
+  std::visit(
+      [&](const auto& lat) {
+        using T = typename std::decay_t<decltype(lat)>::value_type;
+        coupling::interpolate_kept(lat, std::get<coupling::Spreader<T>>(spreader_), U_);
+      },
+      lat_);
   // A node faster than a lattice spacing per step (or not finite) means the explicit coupling
   // has blown up; stop before the nodes move.
   Eigen::Index worst = 0;

@@ -28,14 +28,18 @@ TEST(Delta, WeightsSumToOneWithZeroFirstMoment) {
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> u(0.0, 10.0);
   for (Kernel k : kernels)
-    for (int t = 0; t < 200; ++t) {
-      const double s = u(rng);
+    for (int t = 0; t < 400; ++t) {
+      // Random points, and points on and half-way between nodes (where the branches of phi meet).
+      const double s = t < 200 ? u(rng) : 0.5 * (t - 200) / 4.0;
       const Stencil1D st = stencil(k, s);
       double sum = 0, first = 0;
+      EXPECT_EQ(stencil_first(k, s), st.i0);
       for (int j = 0; j < width(k); ++j) {
         sum += st.w[j];
         first += st.w[j] * (st.i0 + j - s);
         EXPECT_GE(st.w[j], 0.0);
+        // The branch-free closed forms are the kernel's own values.
+        EXPECT_NEAR(st.w[j], phi(k, st.i0 + j - s), 2e-16) << name(k) << " s=" << s << " j=" << j;
       }
       EXPECT_NEAR(sum, 1.0, 1e-14) << name(k) << " s=" << s;
       EXPECT_NEAR(first, 0.0, 1e-14) << name(k) << " s=" << s;
@@ -132,8 +136,8 @@ TEST(ImmersedBoundary, SpreadForceReachesTheFluidMomentumExactly) {
 
 // The coupled step interpolates the velocity the lattice step kept (Lattice::kept_velocity_row)
 // instead of the populations: it must be the velocity interpolate() reads before that step, in
-// a sheared channel with walls, near the x and z wrap and next to a wall, for every kernel, and
-// a stencil outside the rows the force reached is an error, not a silent zero.
+// a sheared channel with walls, near the x and z wrap and next to a wall, for every kernel; and
+// a lattice not stepped since the last spread is an error, not a silent zero.
 template <class T>
 void kept_matches_populations(double tol) {
   for (Kernel k : kernels) {
@@ -160,7 +164,7 @@ void kept_matches_populations(double tol) {
       Points before, kept;
       interpolate(lat, X, k, before);
       lat.step();
-      interpolate_kept(lat, X, k, kept);
+      interpolate_kept(lat, sp, kept);
       for (Eigen::Index i = 0; i < X.cols(); ++i)
         for (int a = 0; a < 3; ++a)
           EXPECT_NEAR(kept(a, i), before(a, i), tol) << name(k) << " node " << i << " step " << step;
@@ -172,8 +176,10 @@ void kept_matches_populations(double tol) {
     far << 10.2, 9.1, 12.3;
     sp.spread(one, f1, lat);
     lat.step();
-    EXPECT_NO_THROW(interpolate_kept(lat, one, k, U));
-    EXPECT_THROW(interpolate_kept(lat, far, k, U), std::logic_error) << name(k);
+    EXPECT_NO_THROW(interpolate_kept(lat, sp, U));
+    Spreader<T> other(k);  // spread from elsewhere into a lattice not stepped since
+    other.spread(far, f1, lat);
+    EXPECT_THROW(interpolate_kept(lat, other, U), std::logic_error) << name(k);
   }
 }
 
