@@ -106,8 +106,8 @@ int bench_lattice_cmd(int argc, char** argv) {
   // with what the memory system gives at that moment (this machine is shared and its bandwidth
   // drifts by tens of percent over minutes).
   if (!json)
-    std::printf("%6s %7s %9s %9s %10s %10s %10s %9s\n", "size", "threads", "precision", "MLUPS", "B/update",
-                "GB/s", "triad GB/s", "roofline");
+    std::printf("%6s %7s %9s %9s %10s %10s %10s %9s %11s\n", "size", "threads", "precision", "MLUPS", "B/update",
+                "GB/s", "triad GB/s", "roofline", "(mean run)");
   std::vector<perf::LatticeBenchResult> results;
   for (int s : sizes)
     for (const std::string& prec : precisions)
@@ -122,8 +122,9 @@ int bench_lattice_cmd(int argc, char** argv) {
         const perf::LatticeBenchResult r = perf::bench_lattice(cfg, triad);
         results.push_back(r);
         if (!json)
-          std::printf("%5d^3 %7d %9s %9.1f %10.0f %10.2f %10.2f %8.1f%%\n", s, t, prec.c_str(), r.mlups,
-                      r.bytes_per_update, r.bandwidth * 1e-9, triad * 1e-9, 100.0 * r.roofline_fraction);
+          std::printf("%5d^3 %7d %9s %9.1f %10.0f %10.2f %10.2f %8.1f%% %10.1f%%\n", s, t, prec.c_str(), r.mlups,
+                      r.bytes_per_update, r.bandwidth * 1e-9, triad * 1e-9, 100.0 * r.roofline_fraction,
+                      100.0 * r.roofline_fraction_mean);
         std::fflush(stdout);
       }
   if (json) {
@@ -133,10 +134,12 @@ int bench_lattice_cmd(int argc, char** argv) {
       std::printf(
           "  {\"size\": %d, \"threads\": %d, \"precision\": \"%s\", \"force_field\": %s, \"steps\": %ld, "
           "\"seconds\": %.6f, \"mlups\": %.3f, \"bytes_per_update\": %.0f, \"roofline_bytes\": %.0f, "
-          "\"bandwidth_gbs\": %.4f, \"stream_triad_gbs\": %.4f, \"roofline_fraction\": %.4f}%s\n",
+          "\"bandwidth_gbs\": %.4f, \"stream_triad_gbs\": %.4f, \"roofline_fraction\": %.4f, "
+          "\"mlups_mean\": %.3f, \"roofline_fraction_mean\": %.4f}%s\n",
           r.config.size, r.config.threads, r.config.precision.c_str(), r.config.force_field ? "true" : "false",
           r.steps, r.seconds, r.mlups, r.bytes_per_update, r.roofline_bytes, r.bandwidth * 1e-9,
-          r.stream_bandwidth * 1e-9, r.roofline_fraction, k + 1 < results.size() ? "," : "");
+          r.stream_bandwidth * 1e-9, r.roofline_fraction, r.mlups_mean, r.roofline_fraction_mean,
+          k + 1 < results.size() ? "," : "");
     }
     std::printf("]\n");
   }

@@ -1,5 +1,6 @@
 #include "bench/lattice_bench.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
@@ -25,23 +26,31 @@ LatticeBenchResult run(const LatticeBenchConfig& cfg, double stream_bw) {
   using clock = std::chrono::steady_clock;
   long steps = 0;
   const auto t0 = clock::now();
-  double elapsed = 0.0;
-  // Pairs of steps, so even and odd sweeps are measured equally often.
-  while (elapsed < cfg.seconds) {
+  double elapsed = 0.0, best_pair = 1e30;
+  // Pairs of steps, so even and odd sweeps are measured equally often. Each pair is one trial;
+  // the rate of the best one is compared with the triad's best trial (STREAM's own estimator),
+  // so both sides of the ratio see the machine at its least disturbed. The mean is reported too.
+  while (elapsed < cfg.seconds || steps < 4) {
+    const auto a = clock::now();
     lat.run(2);
+    const auto b = clock::now();
     steps += 2;
-    elapsed = std::chrono::duration<double>(clock::now() - t0).count();
+    best_pair = std::min(best_pair, std::chrono::duration<double>(b - a).count());
+    elapsed = std::chrono::duration<double>(b - t0).count();
   }
   LatticeBenchResult r;
   r.config = cfg;
   r.steps = steps;
   r.seconds = elapsed;
-  r.mlups = static_cast<double>(lat.cells()) * steps / elapsed * 1e-6;
+  const double cells = static_cast<double>(lat.cells());
+  r.mlups = cells * 2.0 / best_pair * 1e-6;
+  r.mlups_mean = cells * static_cast<double>(steps) / elapsed * 1e-6;
   r.bytes_per_update = static_cast<double>(lat.bytes_per_update());
   r.roofline_bytes = 2.0 * lattice::d3q19::Q * sizeof(T);
   r.bandwidth = r.mlups * 1e6 * r.roofline_bytes;
   r.stream_bandwidth = stream_bw;
   r.roofline_fraction = stream_bw > 0 ? r.bandwidth / stream_bw : 0.0;
+  r.roofline_fraction_mean = stream_bw > 0 ? r.mlups_mean * 1e6 * r.roofline_bytes / stream_bw : 0.0;
   return r;
 }
 }  // namespace

@@ -17,12 +17,14 @@ struct LatticeBenchResult {
   LatticeBenchConfig config;
   long steps = 0;
   double seconds = 0.0;
-  double mlups = 0.0;              // million lattice-cell updates per second
+  double mlups = 0.0;              // million lattice-cell updates per second, best step pair
+  double mlups_mean = 0.0;         // the same over the whole measured time
   double bytes_per_update = 0.0;   // what this kernel moves per cell (populations + force)
   double roofline_bytes = 0.0;     // the least any D3Q19 update needs: 19 loads + 19 stores
   double bandwidth = 0.0;          // mlups * roofline_bytes, bytes/s
   double stream_bandwidth = 0.0;   // triad bandwidth with the same thread count
-  double roofline_fraction = 0.0;  // bandwidth / stream_bandwidth
+  double roofline_fraction = 0.0;  // bandwidth / stream_bandwidth (best against best)
+  double roofline_fraction_mean = 0.0;  // from mlups_mean
 };
 
 // Runs a sheared, forced box of the given size for at least config.seconds and reports.

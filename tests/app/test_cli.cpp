@@ -88,3 +88,20 @@ TEST(Cli, UnstableRunStopsWithTheReasonAndKeepsTheLastGoodState) {
   EXPECT_EQ(rbcx("render " + (dir / "results.h5").string() + " --view plot --size 320x240").code, 0);
   fs::remove_all(dir);
 }
+
+// `rbcx bench lattice --json` is read by scripts: the fields the issue names, and the best step
+// pair can never be slower than the mean over the run.
+TEST(Cli, BenchLatticeJsonCarriesTheNamedFields) {
+  const Result r = rbcx("bench lattice --sizes 16 --threads 1 --precision float --seconds 0.05 --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* k : {"\"size\": 16", "\"threads\": 1", "\"precision\": \"float\"", "\"mlups\": ",
+                        "\"roofline_fraction\": ", "\"mlups_mean\": ", "\"roofline_fraction_mean\": "})
+    EXPECT_THAT(r.out, HasSubstr(k));
+  auto number = [&](const std::string& key) {
+    const std::size_t at = r.out.find("\"" + key + "\": ");
+    return at == std::string::npos ? -1.0 : std::stod(r.out.substr(at + key.size() + 4));
+  };
+  const double best = number("mlups"), mean = number("mlups_mean");
+  EXPECT_GT(mean, 0.0);
+  EXPECT_GE(best, mean);
+}
