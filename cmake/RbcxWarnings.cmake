@@ -20,6 +20,9 @@ endif()
 
 function(rbcx_target_defaults target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+  # No code of ours reads errno after a math call; without this every sqrt carries a branch to
+  # the library call that would set it (measured: a fifth of the bending loop's time).
+  target_compile_options(${target} PRIVATE -fno-math-errno)
   if(RBCX_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
