@@ -1,5 +1,7 @@
 #include "membrane/bending.hpp"
 
+#include "membrane/lanes.hpp"
+
 #include <Eigen/Geometry>
 #include <cmath>
 #include <map>
@@ -43,55 +45,80 @@ Bending::Bending(const Mesh& ref, double kappa, BendingReference mode)
   energy_.resize(hinges_.size());
 }
 
+namespace {
+// One hinge (or four, V = Lanes): corners p = (a, b, c, d) as 12 coordinates, its reference
+// angle's cos0 and sin0; returns the energy kb (1 - cos(theta - theta0)) and, if `forces`, the
+// corner forces in out (a, b, c, d; 12 values).
+// Written out in scalars with the edge start a as origin (e = b - a, c' = c - a, d' = d - a), so
+// GCC keeps every value in a register (with small vector structs it did not: 2.5x slower).
+template <class V>
+[[gnu::always_inline]] inline V hinge(const V (&p)[12], V cos0, V sin0, double kb, bool forces, V (&out)[12]) {
+  const V ax = p[0], ay = p[1], az = p[2];
+  const V ex = p[3] - ax, ey = p[4] - ay, ez = p[5] - az;
+  const V cx = p[6] - ax, cy = p[7] - ay, cz = p[8] - az;
+  const V dx = p[9] - ax, dy = p[10] - ay, dz = p[11] - az;
+  // Normals of (a, b, c) and (b, a, d): n1 = e x c', n2 = (a - b) x (d - b) = d' x e.
+  const V n1x = ey * cz - ez * cy, n1y = ez * cx - ex * cz, n1z = ex * cy - ey * cx;
+  const V n2x = dy * ez - dz * ey, n2y = dz * ex - dx * ez, n2z = dx * ey - dy * ex;
+  const V len2 = ex * ex + ey * ey + ez * ez, inv_len = 1.0 / lane_sqrt(len2);
+  const V inv1 = 1.0 / (n1x * n1x + n1y * n1y + n1z * n1z);
+  const V inv2 = 1.0 / (n2x * n2x + n2y * n2y + n2z * n2z);
+  const V inv12 = lane_sqrt(inv1 * inv2);
+  // cos and sin of theta straight from the normals; theta - theta0 by the angle-difference
+  // identities, so no trigonometric call per hinge.
+  const V mx = n1y * n2z - n1z * n2y, my = n1z * n2x - n1x * n2z, mz = n1x * n2y - n1y * n2x;
+  const V cos_t = (n1x * n2x + n1y * n2y + n1z * n2z) * inv12;
+  const V sin_t = (mx * ex + my * ey + mz * ez) * inv_len * inv12;
+  const V cos_d = cos_t * cos0 + sin_t * sin0;  // cos(theta - theta0)
+  const V sin_d = sin_t * cos0 - cos_t * sin0;  // sin(theta - theta0)
+  if (forces) {
+    // Gradient of theta (Bridson, Marino & Fedkiw 2003, with theta > 0 convex): the wings move
+    // along their triangle's normal, the edge ends share the rest so the sum vanishes.
+    const V s = -kb * sin_d;  // -dE/dtheta
+    const V a1 = s * inv1, a2 = s * inv2;
+    const V len = len2 * inv_len;
+    const V ca = (cx * ex + cy * ey + cz * ez) * inv_len;  // (c - a).e / |e|
+    const V da = (dx * ex + dy * ey + dz * ez) * inv_len;
+    const V cb = len - ca, db = len - da;  // (c - b).e/|e| = (c - a).e/|e| - |e|
+    const V p1 = a1 * cb, p2 = a2 * db, q1 = a1 * ca, q2 = a2 * da, r1 = -len * a1, r2 = -len * a2;
+    out[0] = p1 * n1x + p2 * n2x, out[1] = p1 * n1y + p2 * n2y, out[2] = p1 * n1z + p2 * n2z;  // a
+    out[3] = q1 * n1x + q2 * n2x, out[4] = q1 * n1y + q2 * n2y, out[5] = q1 * n1z + q2 * n2z;  // b
+    out[6] = r1 * n1x, out[7] = r1 * n1y, out[8] = r1 * n1z;                                   // c
+    out[9] = r2 * n2x, out[10] = r2 * n2y, out[11] = r2 * n2z;                                 // d
+  }
+  return kb * (1.0 - cos_d);
+}
+}  // namespace
+
 double Bending::accumulate(const Points& x, Points* f) const {
   const int nh = static_cast<int>(hinges_.size());
   const double* X = x.data();
   double* C = contrib_.data();
   double* E = energy_.data();
-  // Written out in scalars with the edge start a as origin (e = b - a, c' = c - a, d' = d - a):
-  // GCC keeps every value in a register, which it did not with small vector structs (measured:
-  // 2.5x faster per hinge).
-  for (int k = 0; k < nh; ++k) {
-    const Hinge& h = hinges_[k];
-    const double* pa = X + 3 * h.a;
-    const double* pb = X + 3 * h.b;
-    const double* pc = X + 3 * h.c;
-    const double* pd = X + 3 * h.d;
-    const double ax = pa[0], ay = pa[1], az = pa[2];
-    const double ex = pb[0] - ax, ey = pb[1] - ay, ez = pb[2] - az;
-    const double cx = pc[0] - ax, cy = pc[1] - ay, cz = pc[2] - az;
-    const double dx = pd[0] - ax, dy = pd[1] - ay, dz = pd[2] - az;
-    // Normals of (a, b, c) and (b, a, d): n1 = e x c', n2 = (a - b) x (d - b) = d' x e.
-    const double n1x = ey * cz - ez * cy, n1y = ez * cx - ex * cz, n1z = ex * cy - ey * cx;
-    const double n2x = dy * ez - dz * ey, n2y = dz * ex - dx * ez, n2z = dx * ey - dy * ex;
-    const double len2 = ex * ex + ey * ey + ez * ez, inv_len = 1.0 / std::sqrt(len2);
-    const double inv1 = 1.0 / (n1x * n1x + n1y * n1y + n1z * n1z);
-    const double inv2 = 1.0 / (n2x * n2x + n2y * n2y + n2z * n2z);
-    const double inv12 = std::sqrt(inv1 * inv2);
-    // cos and sin of theta straight from the normals; theta - theta0 by the angle-difference
-    // identities, so no trigonometric call per hinge.
-    const double mx = n1y * n2z - n1z * n2y, my = n1z * n2x - n1x * n2z, mz = n1x * n2y - n1y * n2x;
-    const double cos_t = (n1x * n2x + n1y * n2y + n1z * n2z) * inv12;
-    const double sin_t = (mx * ex + my * ey + mz * ez) * inv_len * inv12;
-    const double cos_d = cos_t * h.cos0 + sin_t * h.sin0;  // cos(theta - theta0)
-    const double sin_d = sin_t * h.cos0 - cos_t * h.sin0;  // sin(theta - theta0)
-    E[k] = kb_ * (1.0 - cos_d);
-    if (!f) continue;
-    // Gradient of theta (Bridson, Marino & Fedkiw 2003, with theta > 0 convex): the wings move
-    // along their triangle's normal, the edge ends share the rest so the sum vanishes.
-    const double s = -kb_ * sin_d;  // -dE/dtheta
-    const double a1 = s * inv1, a2 = s * inv2;
-    const double len = len2 * inv_len;
-    const double ca = (cx * ex + cy * ey + cz * ez) * inv_len;  // (c - a).e / |e|
-    const double da = (dx * ex + dy * ey + dz * ez) * inv_len;
-    const double cb = len - ca, db = len - da;  // (c - b).e/|e| = (c - a).e/|e| - |e|
-    double* o = C + 12 * static_cast<std::size_t>(k);
-    const double p1 = a1 * cb, p2 = a2 * db, q1 = a1 * ca, q2 = a2 * da, r1 = -len * a1, r2 = -len * a2;
-    o[0] = p1 * n1x + p2 * n2x, o[1] = p1 * n1y + p2 * n2y, o[2] = p1 * n1z + p2 * n2z;  // a
-    o[3] = q1 * n1x + q2 * n2x, o[4] = q1 * n1y + q2 * n2y, o[5] = q1 * n1z + q2 * n2z;  // b
-    o[6] = r1 * n1x, o[7] = r1 * n1y, o[8] = r1 * n1z;                                   // c
-    o[9] = r2 * n2x, o[10] = r2 * n2y, o[11] = r2 * n2z;                                 // d
-  }
+  const bool forces = f != nullptr;
+  // Blocks of four hinges in vector lanes, then the rest one by one: the same arithmetic.
+  auto run = [&](auto zero, int k0, int lanes) {
+    using V = decltype(zero);
+    V p[12], out[12], cos0, sin0;
+    for (int l = 0; l < lanes; ++l) {
+      const Hinge& h = hinges_[k0 + l];
+      const int corner[4] = {h.a, h.b, h.c, h.d};
+      for (int j = 0; j < 4; ++j)
+        for (int a = 0; a < 3; ++a) lane(p[3 * j + a], l) = X[3 * corner[j] + a];
+      lane(cos0, l) = h.cos0;
+      lane(sin0, l) = h.sin0;
+    }
+    V e = hinge(p, cos0, sin0, kb_, forces, out);
+    for (int l = 0; l < lanes; ++l) {
+      E[k0 + l] = lane(e, l);
+      if (!forces) continue;
+      double* o = C + 12 * static_cast<std::size_t>(k0 + l);
+      for (int j = 0; j < 12; ++j) o[j] = lane(out[j], l);
+    }
+  };
+  int k = 0;
+  for (; k + lane_count <= nh; k += lane_count) run(Lanes{}, k, lane_count);
+  for (; k < nh; ++k) run(0.0, k, 1);
   if (f) gather_.add(contrib_, *f);
   double energy = 0.0;
   for (double e : energy_) energy += e;

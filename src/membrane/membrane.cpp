@@ -7,15 +7,21 @@ Membrane::Membrane(const Mesh& ref, const MembraneParams& p) {
   if (p.kappa > 0.0) bending_.emplace(ref, p.kappa, p.bending_reference);
   if (p.k_area > 0.0 || p.k_local_area > 0.0) area_.emplace(ref, p.k_area, p.k_local_area);
   if (p.k_volume > 0.0) volume_.emplace(ref, p.k_volume);
+  if (elastic_ || area_ || volume_)
+    triangles_.emplace(ref, p.elastic ? std::optional<ElasticLaw>(p.law) : std::nullopt, p.k_area, p.k_local_area,
+                       p.k_volume);
 }
 
 EnergyBudget Membrane::forces(const Points& x, Points& f) const {
   f.setZero(3, x.cols());
   EnergyBudget e;
-  if (elastic_) e.elastic = elastic_->add_forces(x, f);
+  if (triangles_) {
+    const TriangleEnergies t = triangles_->add_forces(x, f);
+    e.elastic = t.elastic;
+    e.area = t.area;
+    e.volume = t.volume;
+  }
   if (bending_) e.bending = bending_->add_forces(x, f);
-  if (area_) e.area = area_->add_forces(x, f);
-  if (volume_) e.volume = volume_->add_forces(x, f);
   return e;
 }
 

@@ -6,6 +6,7 @@
 #include "membrane/bending.hpp"
 #include "membrane/elastic.hpp"
 #include "membrane/penalties.hpp"
+#include "membrane/triangle_terms.hpp"
 
 namespace rbcx::membrane {
 
@@ -30,6 +31,7 @@ class Membrane {
   Membrane(const Mesh& reference, const MembraneParams& p);
 
   // Overwrites f (resized to 3 x Nn) with the total nodal force; returns the energy per term.
+  // The triangle terms (elastic, area, volume) in one pass (triangle_terms.hpp), then bending.
   EnergyBudget forces(const Points& x, Points& f) const;
   EnergyBudget energy(const Points& x) const;
 
@@ -43,6 +45,7 @@ class Membrane {
   std::optional<Bending> bending_;
   std::optional<AreaPenalty> area_;
   std::optional<VolumePenalty> volume_;
+  std::optional<TriangleTerms> triangles_;  // the three above in one pass, for forces()
 };
 
 }  // namespace rbcx::membrane

@@ -1,0 +1,45 @@
+#pragma once
+// The triangle-based terms of the membrane, the in-plane elastic law (elastic.hpp) and the area
+// and volume penalties (penalties.hpp), evaluated together: one pass over the triangles with the
+// three terms' corner forces summed per triangle, one gather into the nodes. Separately, each
+// term walks the triangles and the nodes once more (at level 3 the three passes cost about as
+// much as the lattice step's 5% budget by themselves). Same formulas as the per-term classes,
+// which stay the reference: Membrane::forces uses this, tests compare the two.
+#include <optional>
+#include <vector>
+
+#include "membrane/elastic.hpp"
+#include "membrane/gather.hpp"
+#include "membrane/mesh.hpp"
+
+namespace rbcx::membrane {
+
+struct TriangleEnergies {
+  double elastic = 0.0, area = 0.0, volume = 0.0;
+};
+
+class TriangleTerms {
+ public:
+  // law: the elastic law, or none; k_*: penalty moduli as in AreaPenalty / VolumePenalty (0 = off).
+  TriangleTerms(const Mesh& reference, const std::optional<ElasticLaw>& law, double k_area, double k_local_area,
+                double k_volume);
+  // Adds the forces of every term that is on to f (3 x Nn); returns their energies. Not for
+  // concurrent calls on one object (it keeps scratch space).
+  TriangleEnergies add_forces(const Points& x, Points& f) const;
+
+ private:
+  template <class Law>
+  TriangleEnergies accumulate(const Law* law, const Points& x, Points& f) const;
+
+  struct Reference {
+    double m11, m12, m22, inv_det, A0;  // elastic element (Elasticity's): Gr^-1, 1/det Gr, area
+  };
+  std::vector<Triangle> tri_;
+  std::vector<Reference> ref_;
+  std::optional<ElasticLaw> law_;
+  double k_area_, k_local_, k_volume_, A0_, V0_;
+  NodeGather gather_;
+  mutable Points contrib_;  // 3 x (3 Nt) corner forces
+};
+
+}  // namespace rbcx::membrane
