@@ -37,11 +37,6 @@ Bending::Bending(const Mesh& ref, double kappa, BendingReference mode)
                               : 0.0;
     hinges_.push_back({a, b, c, d, std::cos(theta0), std::sin(theta0)});
   }
-  std::vector<int> corners;
-  corners.reserve(4 * hinges_.size());
-  for (const Hinge& h : hinges_) corners.insert(corners.end(), {h.a, h.b, h.c, h.d});
-  gather_ = NodeGather(ref.size(), corners);
-  contrib_.resize(3, static_cast<Eigen::Index>(corners.size()));
   energy_.resize(hinges_.size());
 }
 
@@ -93,10 +88,13 @@ template <class V>
 double Bending::accumulate(const Points& x, Points* f) const {
   const int nh = static_cast<int>(hinges_.size());
   const double* X = x.data();
-  double* C = contrib_.data();
+  double* F = f ? f->data() : nullptr;
   double* E = energy_.data();
   const bool forces = f != nullptr;
-  // Blocks of four hinges in vector lanes, then the rest one by one: the same arithmetic.
+  // Blocks of four hinges in vector lanes, then the rest one by one: the same arithmetic. The
+  // corner forces go straight into f, hinge by hinge: the order of the sums is fixed, and the
+  // positions and forces stay in cache where a contribution buffer would not (after a lattice
+  // sweep it came from memory: a third of the term's time in a coupled step).
   auto run = [&](auto zero, int k0, int lanes) {
     using V = decltype(zero);
     V p[12], out[12], cos0, sin0;
@@ -112,14 +110,15 @@ double Bending::accumulate(const Points& x, Points* f) const {
     for (int l = 0; l < lanes; ++l) {
       E[k0 + l] = lane(e, l);
       if (!forces) continue;
-      double* o = C + 12 * static_cast<std::size_t>(k0 + l);
-      for (int j = 0; j < 12; ++j) o[j] = lane(out[j], l);
+      const Hinge& h = hinges_[k0 + l];
+      const int corner[4] = {h.a, h.b, h.c, h.d};
+      for (int j = 0; j < 4; ++j)
+        for (int a = 0; a < 3; ++a) F[3 * corner[j] + a] += lane(out[3 * j + a], l);
     }
   };
   int k = 0;
   for (; k + lane_count <= nh; k += lane_count) run(Lanes{}, k, lane_count);
   for (; k < nh; ++k) run(0.0, k, 1);
-  if (f) gather_.add(contrib_, *f);
   double energy = 0.0;
   for (double e : energy_) energy += e;
   return energy;

@@ -15,7 +15,6 @@
 // within 4% at levels 3-5.
 #include <vector>
 
-#include "membrane/gather.hpp"
 #include "membrane/mesh.hpp"
 
 namespace rbcx::membrane {
@@ -29,8 +28,7 @@ class Bending {
  public:
   Bending(const Mesh& reference, double kappa, BendingReference ref);
 
-  // Adds forces, returns energy; parallel over hinges with thread-count independent results,
-  // not for concurrent calls on one object.
+  // Adds forces, returns energy; not for concurrent calls on one object.
   double add_forces(const Points& x, Points& f) const;
   double energy(const Points& x) const;
   // Discrete mean curvature H_i = (1 / 4 A_i) sum over edges at i of theta_e |e| (Steiner's
@@ -49,8 +47,6 @@ class Bending {
 
   std::vector<Hinge> hinges_;
   std::vector<Triangle> tri_;
-  NodeGather gather_;
-  mutable Points contrib_;               // 3 x (4 hinges) corner forces
   mutable std::vector<double> energy_;  // per hinge
   double kb_;
 };

@@ -43,7 +43,6 @@ Elasticity::Elasticity(const Mesh& ref, const ElasticLaw& law) : tri_(ref.triang
 template <class Law>
 double Elasticity::accumulate(const Law& law, const Points& x, Points* f) const {
   const int nt = static_cast<int>(tri_.size());
-#pragma omp parallel for schedule(static) if (nt > parallel_threshold)
   for (int k = 0; k < nt; ++k) {
     const Triangle& t = tri_[k];
     const Element& m = el_[k];
@@ -66,7 +65,7 @@ double Elasticity::accumulate(const Law& law, const Points& x, Points* f) const 
   }
   if (f) gather_.add(contrib_, *f);
   double energy = 0.0;
-  for (double e : energy_) energy += e;  // in order: the same sum for any thread count
+  for (double e : energy_) energy += e;
   return energy;
 }
 

@@ -40,26 +40,32 @@ using ElasticLaw = std::variant<Skalak, NeoHookean>;
 ElasticLaw make_law(const std::string& name, double Es, double C);
 const char* law_name(const ElasticLaw& law);
 
-// W and its partial derivatives with respect to I1 and I2.
-struct LawValue {
-  double W, dW_dI1, dW_dI2;
+// W and its partial derivatives with respect to I1 and I2, for one element (V = double) or for
+// several in vector lanes (membrane/lanes.hpp).
+template <class V>
+struct LawValueOf {
+  V W, dW_dI1, dW_dI2;
 };
-inline LawValue evaluate(const Skalak& p, double I1, double I2) {
+using LawValue = LawValueOf<double>;
+
+template <class V>
+inline LawValueOf<V> evaluate(const Skalak& p, V I1, V I2) {
   const double k = p.Es / 12.0;
   return {k * (I1 * I1 + 2.0 * I1 - 2.0 * I2 + p.C * I2 * I2), k * (2.0 * I1 + 2.0), k * (-2.0 + 2.0 * p.C * I2)};
 }
-inline LawValue evaluate(const NeoHookean& p, double I1, double I2) {
-  const double k = p.Es / 6.0, J2 = I2 + 1.0;
-  return {k * (I1 - 1.0 + 1.0 / J2), k, -k / (J2 * J2)};
+template <class V>
+inline LawValueOf<V> evaluate(const NeoHookean& p, V I1, V I2) {
+  const double k = p.Es / 6.0;
+  const V J2 = I2 + 1.0;
+  return {k * (I1 - 1.0 + 1.0 / J2), V{} + k, -k / (J2 * J2)};
 }
 
 class Elasticity {
  public:
   Elasticity(const Mesh& reference, const ElasticLaw& law);
 
-  // Adds the elastic nodal forces to f (3 x Nn) and returns the elastic energy. Parallel over
-  // triangles (OpenMP) with results independent of the thread count; not for concurrent calls
-  // on one object (it keeps scratch space).
+  // Adds the elastic nodal forces to f (3 x Nn) and returns the elastic energy; not for
+  // concurrent calls on one object (it keeps scratch space).
   double add_forces(const Points& x, Points& f) const;
   double energy(const Points& x) const;
   // Principal stretches (lambda1 >= lambda2) of every triangle, for tensions and diagnostics.

@@ -12,7 +12,6 @@ NodeGather::NodeGather(int nodes, const std::vector<int>& corner_nodes) : start_
 
 void NodeGather::add(const Points& contrib, Points& f) const {
   const int n = static_cast<int>(start_.size()) - 1;
-#pragma omp parallel for schedule(static) if (n > parallel_threshold)
   for (int i = 0; i < n; ++i) {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     for (int k = start_[i]; k < start_[i + 1]; ++k) sum += contrib.col(slot_[k]);

@@ -1,8 +1,9 @@
 #pragma once
-// Summing per-element force contributions into nodes without races or order effects: elements
-// write their corner forces to their own slots (in parallel), then every node adds its slots in
-// ascending order (in parallel over nodes). The sums are the same for any thread count, so a
-// run's results do not depend on how many cores it had.
+// Summing per-element force contributions into nodes in a fixed order: elements write their
+// corner forces to their own slots, then every node adds its slots in ascending order.
+// One thread: the membrane's loops are a few microseconds each, and split over two cores the
+// contributions one core writes are read by the other (measured, all terms at level 4: 108 ns
+// per node on one thread, 283 on two).
 #include <vector>
 
 #include "membrane/mesh.hpp"
@@ -23,7 +24,5 @@ class NodeGather {
   std::vector<int> slot_;
 };
 
-// Elements per parallel region below which one thread is faster than waking the others.
-inline constexpr int parallel_threshold = 1024;
 
 }  // namespace rbcx::membrane

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "membrane/lanes.hpp"
+
 namespace rbcx::membrane {
 
 TriangleTerms::TriangleTerms(const Mesh& ref, const std::optional<ElasticLaw>& law, double k_area, double k_local_area,
@@ -13,11 +15,6 @@ TriangleTerms::TriangleTerms(const Mesh& ref, const std::optional<ElasticLaw>& l
       k_volume_(k_volume),
       A0_(area(ref.nodes, ref.triangles)),
       V0_(volume(ref.nodes, ref.triangles)) {
-  std::vector<int> corners;
-  corners.reserve(3 * tri_.size());
-  for (const Triangle& t : tri_) corners.insert(corners.end(), t.begin(), t.end());
-  gather_ = NodeGather(ref.size(), corners);
-  contrib_.resize(3, static_cast<Eigen::Index>(corners.size()));
   ref_.reserve(tri_.size());
   for (const Triangle& t : tri_) {
     const Eigen::Vector3d e1 = ref.nodes.col(t[1]) - ref.nodes.col(t[0]);
@@ -33,91 +30,144 @@ TriangleEnergies TriangleTerms::add_forces(const Points& x, Points& f) const {
   return std::visit([&](const auto& law) { return accumulate(&law, x, f); }, *law_);
 }
 
+namespace {
+// What one triangle (or four, V = Lanes) needs besides its corners.
+template <class V>
+struct TriangleInput {
+  V p[9];                        // corners x0, x1, x2
+  V m11, m12, m22, inv_det, A0;  // reference element (Elasticity's), A0 also the local area's a0
+};
+
+// Twice the area and six times the signed volume of the tetrahedron with the origin.
+template <class V>
+[[gnu::always_inline]] inline void area_volume(const V (&p)[9], V& twice_area, V& six_volume) {
+  const V e1x = p[3] - p[0], e1y = p[4] - p[1], e1z = p[5] - p[2];
+  const V e2x = p[6] - p[0], e2y = p[7] - p[1], e2z = p[8] - p[2];
+  const V nx = e1y * e2z - e1z * e2y, ny = e1z * e2x - e1x * e2z, nz = e1x * e2y - e1y * e2x;
+  twice_area = lane_sqrt(nx * nx + ny * ny + nz * nz);
+  // x0 . (x1 x x2) = x0 . (e1 x e2): the other triple products repeat x0.
+  six_volume = p[0] * nx + p[1] * ny + p[2] * nz;
+}
+
+struct Switches {
+  bool elastic, area, local, volume;
+  double global, sv, k_local;  // dE/dA, dE/dV, local modulus
+};
+
+// Corner forces out (x0, x1, x2; 9 values) of the terms that are on; returns the elastic energy
+// and, in local_energy, the local area penalty's.
+template <class V, class Law>
+[[gnu::always_inline]] inline V triangle(const TriangleInput<V>& in, const Law* law, const Switches& sw, V (&out)[9],
+                                         V& local_energy) {
+  const V(&p)[9] = in.p;
+  const V e1x = p[3] - p[0], e1y = p[4] - p[1], e1z = p[5] - p[2];
+  const V e2x = p[6] - p[0], e2y = p[7] - p[1], e2z = p[8] - p[2];
+  // Forces on corners 1 and 2; corner 0 gets what makes each term's sum vanish, except the
+  // volume's, which depends on the positions themselves, not only on the edges.
+  V f1x{}, f1y{}, f1z{}, f2x{}, f2y{}, f2z{}, elastic{};
+  if (sw.elastic) {
+    // Elasticity::accumulate: I1 = tr(Gr^-1 G) - 2, I2 = det G / det Gr - 1 (elastic.hpp).
+    const V g11 = e1x * e1x + e1y * e1y + e1z * e1z, g12 = e1x * e2x + e1y * e2y + e1z * e2z,
+            g22 = e2x * e2x + e2y * e2y + e2z * e2z;
+    const V I1 = in.m11 * g11 + 2.0 * in.m12 * g12 + in.m22 * g22 - 2.0;
+    const V I2 = (g11 * g22 - g12 * g12) * in.inv_det - 1.0;
+    const LawValueOf<V> w = evaluate(*law, I1, I2);
+    elastic = in.A0 * w.W;
+    const V a = 2.0 * in.A0 * w.dW_dI1, b = 2.0 * in.A0 * w.dW_dI2 * in.inv_det;
+    // f1 = -(a (m11 e1 + m12 e2) + b (g22 e1 - g12 e2)), f2 = -(a (m12 e1 + m22 e2) + b (g11 e2 - g12 e1))
+    const V c11 = a * in.m11 + b * g22, c12 = a * in.m12 - b * g12, c22 = a * in.m22 + b * g11;
+    f1x = -(c11 * e1x + c12 * e2x), f1y = -(c11 * e1y + c12 * e2y), f1z = -(c11 * e1z + c12 * e2z);
+    f2x = -(c12 * e1x + c22 * e2x), f2y = -(c12 * e1y + c22 * e2y), f2z = -(c12 * e1z + c22 * e2z);
+  }
+  local_energy = V{};
+  if (sw.area) {
+    // dA_t/dx1 = -1/2 n x e2, dA_t/dx2 = 1/2 n x e1 (n the unit normal; penalties.hpp).
+    const V nx = e1y * e2z - e1z * e2y, ny = e1z * e2x - e1x * e2z, nz = e1x * e2y - e1y * e2x;
+    const V twice = lane_sqrt(nx * nx + ny * ny + nz * nz);
+    V s = V{} + sw.global;
+    if (sw.local) {
+      const V d = 0.5 * twice - in.A0;
+      s += sw.k_local * d / in.A0;
+      local_energy = sw.k_local * d * d / (2.0 * in.A0);
+    }
+    const V h = 0.5 * s / twice;  // s/2 times the unit normal's 1/|n|
+    f1x += h * (ny * e2z - nz * e2y), f1y += h * (nz * e2x - nx * e2z), f1z += h * (nx * e2y - ny * e2x);
+    f2x -= h * (ny * e1z - nz * e1y), f2y -= h * (nz * e1x - nx * e1z), f2z -= h * (nx * e1y - ny * e1x);
+  }
+  out[0] = -(f1x + f2x), out[1] = -(f1y + f2y), out[2] = -(f1z + f2z);
+  out[3] = f1x, out[4] = f1y, out[5] = f1z;
+  out[6] = f2x, out[7] = f2y, out[8] = f2z;
+  if (sw.volume) {
+    // dV/dx0 = (x1 x x2)/6 and cyclic.
+    const double g = -sw.sv / 6.0;
+    out[0] += g * (p[4] * p[8] - p[5] * p[7]), out[1] += g * (p[5] * p[6] - p[3] * p[8]),
+        out[2] += g * (p[3] * p[7] - p[4] * p[6]);
+    out[3] += g * (p[7] * p[2] - p[8] * p[1]), out[4] += g * (p[8] * p[0] - p[6] * p[2]),
+        out[5] += g * (p[6] * p[1] - p[7] * p[0]);
+    out[6] += g * (p[1] * p[5] - p[2] * p[4]), out[7] += g * (p[2] * p[3] - p[0] * p[5]),
+        out[8] += g * (p[0] * p[4] - p[1] * p[3]);
+  }
+  return elastic;
+}
+}  // namespace
+
 template <class Law>
 TriangleEnergies TriangleTerms::accumulate(const Law* law, const Points& x, Points& f) const {
   const int nt = static_cast<int>(tri_.size());
   const double* X = x.data();
-  TriangleEnergies e;
-  // The global penalties need the totals before any force: a first pass, in triangle order
-  // (the same sums on any machine).
-  double global = 0.0, sv = 0.0;
-  if (k_area_ > 0.0 || k_volume_ > 0.0) {
-    double A = 0.0, V = 0.0;
-    for (const Triangle& t : tri_) {
-      const double* p0 = X + 3 * t[0];
-      const double* p1 = X + 3 * t[1];
-      const double* p2 = X + 3 * t[2];
-      const double e1x = p1[0] - p0[0], e1y = p1[1] - p0[1], e1z = p1[2] - p0[2];
-      const double e2x = p2[0] - p0[0], e2y = p2[1] - p0[1], e2z = p2[2] - p0[2];
-      const double nx = e1y * e2z - e1z * e2y, ny = e1z * e2x - e1x * e2z, nz = e1x * e2y - e1y * e2x;
-      A += std::sqrt(nx * nx + ny * ny + nz * nz);
-      // x0 . (x1 x x2) = x0 . (e1 x e2) + 0 (the rest vanish): 6 times the tetrahedron's volume.
-      V += p0[0] * nx + p0[1] * ny + p0[2] * nz;
+  double* F = f.data();
+  // Corners (and reference data) of triangles k0 .. k0 + lanes - 1 into the lanes of `in`.
+  auto load = [&](auto& in, int k0, int lanes) {
+    for (int l = 0; l < lanes; ++l) {
+      const Triangle& t = tri_[k0 + l];
+      for (int j = 0; j < 3; ++j)
+        for (int a = 0; a < 3; ++a) lane(in.p[3 * j + a], l) = X[3 * t[j] + a];
+      const Reference& m = ref_[k0 + l];
+      lane(in.m11, l) = m.m11, lane(in.m12, l) = m.m12, lane(in.m22, l) = m.m22;
+      lane(in.inv_det, l) = m.inv_det, lane(in.A0, l) = m.A0;
     }
+  };
+  TriangleEnergies e;
+  Switches sw{law != nullptr, k_area_ > 0.0 || k_local_ > 0.0, k_local_ > 0.0, k_volume_ > 0.0, 0.0, 0.0, k_local_};
+  // The global penalties need the totals before any force: a first pass. Per-triangle values
+  // are summed in triangle order (the same sums on any machine, whatever the lanes).
+  if (k_area_ > 0.0 || k_volume_ > 0.0) {
+    double A = 0.0, V6 = 0.0;
+    auto totals = [&](auto zero, int k0, int lanes) {
+      TriangleInput<decltype(zero)> in;
+      load(in, k0, lanes);
+      decltype(zero) twice, six;
+      area_volume(in.p, twice, six);
+      for (int l = 0; l < lanes; ++l) A += lane(twice, l), V6 += lane(six, l);
+    };
+    int k = 0;
+    for (; k + lane_count <= nt; k += lane_count) totals(Lanes{}, k, lane_count);
+    for (; k < nt; ++k) totals(0.0, k, 1);
     A *= 0.5;
-    V /= 6.0;
-    global = k_area_ * (A - A0_) / A0_;  // dE/dA
-    sv = k_volume_ * (V - V0_) / V0_;    // dE/dV
+    const double V = V6 / 6.0;
+    sw.global = k_area_ * (A - A0_) / A0_;
+    sw.sv = k_volume_ * (V - V0_) / V0_;
     e.area = k_area_ * (A - A0_) * (A - A0_) / (2.0 * A0_);
     e.volume = k_volume_ * (V - V0_) * (V - V0_) / (2.0 * V0_);
   }
-  const bool area_on = k_area_ > 0.0 || k_local_ > 0.0, volume_on = k_volume_ > 0.0;
-  double* C = contrib_.data();
-  for (int k = 0; k < nt; ++k) {
-    const Triangle& t = tri_[k];
-    const double* p0 = X + 3 * t[0];
-    const double* p1 = X + 3 * t[1];
-    const double* p2 = X + 3 * t[2];
-    const double e1x = p1[0] - p0[0], e1y = p1[1] - p0[1], e1z = p1[2] - p0[2];
-    const double e2x = p2[0] - p0[0], e2y = p2[1] - p0[1], e2z = p2[2] - p0[2];
-    // Forces on corners 1 and 2; corner 0 gets what makes each term's sum vanish, except the
-    // volume's, which depends on the positions themselves, not only on the edges.
-    double f1x = 0, f1y = 0, f1z = 0, f2x = 0, f2y = 0, f2z = 0;
-    if (law) {
-      // Elasticity::accumulate: I1 = tr(Gr^-1 G) - 2, I2 = det G / det Gr - 1 (elastic.hpp).
-      const Reference& m = ref_[k];
-      const double g11 = e1x * e1x + e1y * e1y + e1z * e1z, g12 = e1x * e2x + e1y * e2y + e1z * e2z,
-                   g22 = e2x * e2x + e2y * e2y + e2z * e2z;
-      const double I1 = m.m11 * g11 + 2.0 * m.m12 * g12 + m.m22 * g22 - 2.0;
-      const double I2 = (g11 * g22 - g12 * g12) * m.inv_det - 1.0;
-      const LawValue w = evaluate(*law, I1, I2);
-      e.elastic += m.A0 * w.W;
-      const double a = 2.0 * m.A0 * w.dW_dI1, b = 2.0 * m.A0 * w.dW_dI2 * m.inv_det;
-      // f1 = -(a (m11 e1 + m12 e2) + b (g22 e1 - g12 e2)), f2 = -(a (m12 e1 + m22 e2) + b (g11 e2 - g12 e1))
-      const double c11 = a * m.m11 + b * g22, c12 = a * m.m12 - b * g12, c22 = a * m.m22 + b * g11;
-      f1x = -(c11 * e1x + c12 * e2x), f1y = -(c11 * e1y + c12 * e2y), f1z = -(c11 * e1z + c12 * e2z);
-      f2x = -(c12 * e1x + c22 * e2x), f2y = -(c12 * e1y + c22 * e2y), f2z = -(c12 * e1z + c22 * e2z);
+  auto forces = [&](auto zero, int k0, int lanes) {
+    using V = decltype(zero);
+    TriangleInput<V> in;
+    load(in, k0, lanes);
+    V out[9], local;
+    V el = triangle(in, law, sw, out, local);
+    // Straight into f, triangle by triangle (a fixed order; see Bending::accumulate).
+    for (int l = 0; l < lanes; ++l) {
+      e.elastic += lane(el, l);
+      e.area += lane(local, l);
+      const Triangle& t = tri_[k0 + l];
+      for (int j = 0; j < 3; ++j)
+        for (int a = 0; a < 3; ++a) F[3 * t[j] + a] += lane(out[3 * j + a], l);
     }
-    if (area_on) {
-      // dA_t/dx1 = -1/2 n x e2, dA_t/dx2 = 1/2 n x e1 (n the unit normal; penalties.hpp).
-      const double nx = e1y * e2z - e1z * e2y, ny = e1z * e2x - e1x * e2z, nz = e1x * e2y - e1y * e2x;
-      const double twice = std::sqrt(nx * nx + ny * ny + nz * nz), a_t = 0.5 * twice;
-      double s = global;
-      if (k_local_ > 0.0) {
-        const double a0 = ref_[k].A0;
-        s += k_local_ * (a_t - a0) / a0;
-        e.area += k_local_ * (a_t - a0) * (a_t - a0) / (2.0 * a0);
-      }
-      const double h = 0.5 * s / twice;  // s/2 times the unit normal's 1/|n|
-      f1x += h * (ny * e2z - nz * e2y), f1y += h * (nz * e2x - nx * e2z), f1z += h * (nx * e2y - ny * e2x);
-      f2x -= h * (ny * e1z - nz * e1y), f2y -= h * (nz * e1x - nx * e1z), f2z -= h * (nx * e1y - ny * e1x);
-    }
-    double* o = C + 9 * static_cast<std::size_t>(k);
-    o[0] = -(f1x + f2x), o[1] = -(f1y + f2y), o[2] = -(f1z + f2z);
-    o[3] = f1x, o[4] = f1y, o[5] = f1z;
-    o[6] = f2x, o[7] = f2y, o[8] = f2z;
-    if (volume_on) {
-      // dV/dx0 = (x1 x x2)/6 and cyclic.
-      const double g = -sv / 6.0;
-      o[0] += g * (p1[1] * p2[2] - p1[2] * p2[1]), o[1] += g * (p1[2] * p2[0] - p1[0] * p2[2]),
-          o[2] += g * (p1[0] * p2[1] - p1[1] * p2[0]);
-      o[3] += g * (p2[1] * p0[2] - p2[2] * p0[1]), o[4] += g * (p2[2] * p0[0] - p2[0] * p0[2]),
-          o[5] += g * (p2[0] * p0[1] - p2[1] * p0[0]);
-      o[6] += g * (p0[1] * p1[2] - p0[2] * p1[1]), o[7] += g * (p0[2] * p1[0] - p0[0] * p1[2]),
-          o[8] += g * (p0[0] * p1[1] - p0[1] * p1[0]);
-    }
-  }
-  gather_.add(contrib_, f);
+  };
+  int k = 0;
+  for (; k + lane_count <= nt; k += lane_count) forces(Lanes{}, k, lane_count);
+  for (; k < nt; ++k) forces(0.0, k, 1);
   return e;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The triangle-based terms of the membrane, the in-plane elastic law (elastic.hpp) and the area
 // and volume penalties (penalties.hpp), evaluated together: one pass over the triangles with the
-// three terms' corner forces summed per triangle, one gather into the nodes. Separately, each
+// three terms' corner forces summed per triangle and added to the nodes there. Separately, each
 // term walks the triangles and the nodes once more (at level 3 the three passes cost about as
 // much as the lattice step's 5% budget by themselves). Same formulas as the per-term classes,
 // which stay the reference: Membrane::forces uses this, tests compare the two.
@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "membrane/elastic.hpp"
-#include "membrane/gather.hpp"
 #include "membrane/mesh.hpp"
 
 namespace rbcx::membrane {
@@ -23,8 +22,7 @@ class TriangleTerms {
   // law: the elastic law, or none; k_*: penalty moduli as in AreaPenalty / VolumePenalty (0 = off).
   TriangleTerms(const Mesh& reference, const std::optional<ElasticLaw>& law, double k_area, double k_local_area,
                 double k_volume);
-  // Adds the forces of every term that is on to f (3 x Nn); returns their energies. Not for
-  // concurrent calls on one object (it keeps scratch space).
+  // Adds the forces of every term that is on to f (3 x Nn); returns their energies.
   TriangleEnergies add_forces(const Points& x, Points& f) const;
 
  private:
@@ -38,8 +36,6 @@ class TriangleTerms {
   std::vector<Reference> ref_;
   std::optional<ElasticLaw> law_;
   double k_area_, k_local_, k_volume_, A0_, V0_;
-  NodeGather gather_;
-  mutable Points contrib_;  // 3 x (3 Nt) corner forces
 };
 
 }  // namespace rbcx::membrane
