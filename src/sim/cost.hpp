@@ -16,9 +16,10 @@ struct CostModel {
 };
 
 // Fitted by `rbcx study cost assets/scenes/validation_G0.2.toml --levels 2,3,4 --kernels 2,4
-// --t 2` (2 cores, AMD EPYC, 2 threads, double precision; README, "What accuracy costs"); it
-// predicted each of the six runs from the other five within -32% .. +26%.
-inline constexpr CostModel default_cost_model{5.62e-9, 6.01e-7, 6.97e-9};
+// --t 2` (2 cores, AMD EPYC, 2 threads, double precision; README, "What accuracy costs"), after
+// the one-pass membrane and the interpolation from the sweep's velocity; it predicted each of the
+// six runs from the other five within -28% .. +58% (the +58%: one run measured in a fast minute).
+inline constexpr CostModel default_cost_model{5.72e-9, 3.00e-8, 7.47e-9};
 
 // Points of the delta kernel per node, from its width (2, 3 or 4 lattice spacings).
 inline constexpr int kernel_points(int width) { return width * width * width; }
