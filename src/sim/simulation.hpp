@@ -5,9 +5,13 @@
 //   1. membrane forces F(X) from the current node positions          (FEM, seed eq. 6-7)
 //   2. spread F to the lattice force density                          (seed eq. 8)
 //   3. interpolate the velocity at the nodes from the current populations with the new force
-//      (the Guo velocity u = (sum c f + F/2)/rho, the same the collision will use)  (eq. 11)
+//      (the Guo velocity u = (sum c f + F/2)/rho, the same the collision uses)  (eq. 11)
 //   4. move the nodes, X += U dt                                      (explicit Euler, eq. 12)
 //   5. collide and stream with the force                              (seed eq. 1)
+// Carried out as 1, 2, 5, 3, 4: the sweep of step 5 keeps the velocity each forced cell's
+// collision computes, which is step 3's velocity exactly (the state before the collision, with
+// the force of step 2), and the nodes are interpolated from it afterwards; step 5 does not read
+// the node positions, so moving them after it changes nothing.
 #include <stdexcept>
 #include <string>
 #include <variant>
