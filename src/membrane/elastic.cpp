@@ -22,6 +22,15 @@ const char* law_name(const ElasticLaw& law) {
   return std::holds_alternative<Skalak>(law) ? "skalak" : "neo-hookean";
 }
 
+ElasticElement elastic_element(const Points& nodes, const Triangle& t) {
+  const Eigen::Vector3d e1 = nodes.col(t[1]) - nodes.col(t[0]);
+  const Eigen::Vector3d e2 = nodes.col(t[2]) - nodes.col(t[0]);
+  const double g11 = e1.dot(e1), g12 = e1.dot(e2), g22 = e2.dot(e2);
+  const double det = g11 * g22 - g12 * g12;
+  if (!(det > 0.0)) throw std::invalid_argument("reference mesh has a degenerate triangle");
+  return {g22 / det, -g12 / det, g11 / det, 1.0 / det, 0.5 * std::sqrt(det)};
+}
+
 Elasticity::Elasticity(const Mesh& ref, const ElasticLaw& law) : tri_(ref.triangles), law_(law) {
   std::vector<int> corners;
   corners.reserve(3 * tri_.size());
@@ -30,14 +39,7 @@ Elasticity::Elasticity(const Mesh& ref, const ElasticLaw& law) : tri_(ref.triang
   contrib_.resize(3, static_cast<Eigen::Index>(corners.size()));
   energy_.resize(tri_.size());
   el_.reserve(tri_.size());
-  for (const Triangle& t : tri_) {
-    const Eigen::Vector3d e1 = ref.nodes.col(t[1]) - ref.nodes.col(t[0]);
-    const Eigen::Vector3d e2 = ref.nodes.col(t[2]) - ref.nodes.col(t[0]);
-    const double g11 = e1.dot(e1), g12 = e1.dot(e2), g22 = e2.dot(e2);
-    const double det = g11 * g22 - g12 * g12;
-    if (!(det > 0.0)) throw std::invalid_argument("reference mesh has a degenerate triangle");
-    el_.push_back({g22 / det, -g12 / det, g11 / det, 1.0 / det, 0.5 * std::sqrt(det)});
-  }
+  for (const Triangle& t : tri_) el_.push_back(elastic_element(ref.nodes, t));
 }
 
 template <class Law>
@@ -45,7 +47,7 @@ double Elasticity::accumulate(const Law& law, const Points& x, Points* f) const 
   const int nt = static_cast<int>(tri_.size());
   for (int k = 0; k < nt; ++k) {
     const Triangle& t = tri_[k];
-    const Element& m = el_[k];
+    const ElasticElement& m = el_[k];
     const Eigen::Vector3d x0 = x.col(t[0]);
     const Eigen::Vector3d e1 = x.col(t[1]) - x0, e2 = x.col(t[2]) - x0;
     const double g11 = e1.dot(e1), g12 = e1.dot(e2), g22 = e2.dot(e2);
@@ -81,7 +83,7 @@ std::vector<std::array<double, 2>> Elasticity::principal_stretches(const Points&
   std::vector<std::array<double, 2>> out(tri_.size());
   for (std::size_t k = 0; k < tri_.size(); ++k) {
     const Triangle& t = tri_[k];
-    const Element& m = el_[k];
+    const ElasticElement& m = el_[k];
     const Eigen::Vector3d e1 = x.col(t[1]) - x.col(t[0]), e2 = x.col(t[2]) - x.col(t[0]);
     const double g11 = e1.dot(e1), g12 = e1.dot(e2), g22 = e2.dot(e2);
     const double tr = m.m11 * g11 + 2.0 * m.m12 * g12 + m.m22 * g22;  // lambda1^2 + lambda2^2

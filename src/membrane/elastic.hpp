@@ -60,6 +60,15 @@ inline LawValueOf<V> evaluate(const NeoHookean& p, V I1, V I2) {
   return {k * (I1 - 1.0 + 1.0 / J2), V{} + k, -k / (J2 * J2)};
 }
 
+// What an element keeps of its reference triangle: Gr^-1, 1 / det Gr = 1 / (2 A0)^2, and A0.
+struct ElasticElement {
+  double m11, m12, m22;  // inverse reference Gram matrix Gr^-1
+  double inv_det;
+  double A0;
+};
+// The element of triangle t of the reference nodes; throws std::invalid_argument if degenerate.
+ElasticElement elastic_element(const Points& reference_nodes, const Triangle& t);
+
 class Elasticity {
  public:
   Elasticity(const Mesh& reference, const ElasticLaw& law);
@@ -73,11 +82,6 @@ class Elasticity {
   const ElasticLaw& law() const { return law_; }
 
  private:
-  struct Element {
-    double m11, m12, m22;  // inverse reference Gram matrix Gr^-1
-    double inv_det;        // 1 / det Gr = 1 / (2 A0)^2
-    double A0;
-  };
   template <class Law>
   double accumulate(const Law& law, const Points& x, Points* f) const;
 
@@ -85,7 +89,7 @@ class Elasticity {
   NodeGather gather_;
   mutable Points contrib_;               // 3 x (3 Nt) corner forces
   mutable std::vector<double> energy_;  // per triangle
-  std::vector<Element> el_;
+  std::vector<ElasticElement> el_;
   ElasticLaw law_;
 };
 

@@ -16,13 +16,7 @@ TriangleTerms::TriangleTerms(const Mesh& ref, const std::optional<ElasticLaw>& l
       A0_(area(ref.nodes, ref.triangles)),
       V0_(volume(ref.nodes, ref.triangles)) {
   ref_.reserve(tri_.size());
-  for (const Triangle& t : tri_) {
-    const Eigen::Vector3d e1 = ref.nodes.col(t[1]) - ref.nodes.col(t[0]);
-    const Eigen::Vector3d e2 = ref.nodes.col(t[2]) - ref.nodes.col(t[0]);
-    const double g11 = e1.dot(e1), g12 = e1.dot(e2), g22 = e2.dot(e2);
-    const double det = g11 * g22 - g12 * g12;
-    ref_.push_back({g22 / det, -g12 / det, g11 / det, 1.0 / det, 0.5 * std::sqrt(det)});
-  }
+  for (const Triangle& t : tri_) ref_.push_back(elastic_element(ref.nodes, t));
 }
 
 TriangleEnergies TriangleTerms::add_forces(const Points& x, Points& f) const {
@@ -122,7 +116,7 @@ TriangleEnergies TriangleTerms::accumulate(const Law* law, const Points& x, Poin
       const Triangle& t = tri_[k0 + l];
       for (int j = 0; j < 3; ++j)
         for (int a = 0; a < 3; ++a) lane(in.p[3 * j + a], l) = X[3 * t[j] + a];
-      const Reference& m = ref_[k0 + l];
+      const ElasticElement& m = ref_[k0 + l];
       lane(in.m11, l) = m.m11, lane(in.m12, l) = m.m12, lane(in.m22, l) = m.m22;
       lane(in.inv_det, l) = m.inv_det, lane(in.A0, l) = m.A0;
     }

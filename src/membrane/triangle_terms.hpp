@@ -29,11 +29,8 @@ class TriangleTerms {
   template <class Law>
   TriangleEnergies accumulate(const Law* law, const Points& x, Points& f) const;
 
-  struct Reference {
-    double m11, m12, m22, inv_det, A0;  // elastic element (Elasticity's): Gr^-1, 1/det Gr, area
-  };
   std::vector<Triangle> tri_;
-  std::vector<Reference> ref_;
+  std::vector<ElasticElement> ref_;  // per triangle, also the local area penalty's a0 (A0)
   std::optional<ElasticLaw> law_;
   double k_area_, k_local_, k_volume_, A0_, V0_;
 };
