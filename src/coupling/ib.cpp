@@ -114,77 +114,30 @@ void Spreader<T>::spread(const Points& X, const Points& F, lattice::Lattice<T>& 
   lat.set_force_rows(lo_[1], hi_[1], lo_[2], hi_[2]);
 }
 
+// The reference version, straight from the populations at every stencil point: the coupled
+// step uses interpolate_kept, tests compare the two.
 template <class T>
 void interpolate(const lattice::Lattice<T>& lat, const Points& X, Kernel k, Points& U) {
   const lattice::Params& p = lat.params();
-  U.setZero(3, X.cols());
-  if (X.cols() == 0) return;
-  // Block of cells covering every stencil (unwrapped coordinates).
-  const double s = support(k);
-  const Eigen::Vector3d lo = X.rowwise().minCoeff(), hi = X.rowwise().maxCoeff();
-  int b0[3], bn[3];
-  for (int a = 0; a < 3; ++a) {
-    b0[a] = static_cast<int>(std::floor(lo[a] - s)) + 1;
-    bn[a] = static_cast<int>(std::floor(hi[a] + s)) - b0[a] + 1;
-  }
-  const std::size_t block = static_cast<std::size_t>(bn[0]) * bn[1] * bn[2];
-  // Scratch kept between calls (see spread): velocities where needed, and which cells are.
-  thread_local std::vector<double> u_scratch;
-  thread_local std::vector<unsigned char> need_scratch;
-  std::vector<double>& u = u_scratch;
-  std::vector<unsigned char>& need = need_scratch;
-  u.resize(3 * block);
-  need.assign(block, 0);
-  auto cell_of = [&](int a, int b, int c) { return static_cast<std::size_t>(a) + bn[0] * (static_cast<std::size_t>(b) + static_cast<std::size_t>(bn[1]) * c); };
-  auto at = [&](int a, int b, int c) { return 3 * cell_of(a, b, c); };
   const int n = width(k);
-  const Eigen::Index nodes = X.cols();
-  thread_local std::vector<Stencil3> st_scratch;
-  std::vector<Stencil3>& st = st_scratch;
-  st.resize(static_cast<std::size_t>(nodes));
+  U.resize(3, X.cols());
 #pragma omp parallel for schedule(static)
-  for (Eigen::Index i = 0; i < nodes; ++i) st[i] = stencil3(k, X, i);
-  // The fluid velocity only where a stencil reads it: the shell of cells within the kernel's
-  // reach of the membrane (at level 4 about a fifth of the cell's bounding block). Each thread
-  // owns whole z-planes of the block: it marks what the nodes need there, then evaluates it.
-#pragma omp parallel for schedule(static)
-  for (int c = 0; c < bn[2]; ++c) {
-    for (Eigen::Index i = 0; i < nodes; ++i) {
-      const Stencil3& s3 = st[i];
-      const int dc = b0[2] + c - s3.s[2].i0;
-      if (dc < 0 || dc >= n) continue;
-      for (int b = 0; b < n; ++b)
-        for (int a = 0; a < n; ++a) need[cell_of(s3.s[0].i0 + a - b0[0], s3.s[1].i0 + b - b0[1], c)] = 1;
-    }
-    const int z = wrap(b0[2] + c, p.nz);
-    for (int b = 0; b < bn[1]; ++b) {
-      const int y = p.walls ? b0[1] + b : wrap(b0[1] + b, p.ny);
-      if (y < 0 || y >= p.ny) continue;
-      for (int a = 0; a < bn[0]; ++a) {
-        if (!need[cell_of(a, b, c)]) continue;
-        const lattice::Macro m = lat.macro(wrap(b0[0] + a, p.nx), y, z);
-        double* v = &u[at(a, b, c)];
-        v[0] = m.u[0];
-        v[1] = m.u[1];
-        v[2] = m.u[2];
-      }
-    }
-  }
-#pragma omp parallel for schedule(static)
-  for (Eigen::Index i = 0; i < nodes; ++i) {
-    const Stencil3& s3 = st[i];
+  for (Eigen::Index i = 0; i < X.cols(); ++i) {
+    const Stencil3 s3 = stencil3(k, X, i);
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for (int c = 0; c < n; ++c)
+    for (int c = 0; c < n; ++c) {
+      const int z = wrap(s3.s[2].i0 + c, p.nz);
       for (int b = 0; b < n; ++b) {
-        const int y = s3.s[1].i0 + b;  // unwrapped, as the block is
-        if (p.walls && (y < 0 || y >= p.ny)) continue;
+        int y = s3.s[1].i0 + b;
+        if (p.walls && (y < 0 || y >= p.ny)) continue;  // beyond a wall: dropped, as in spreading
+        y = wrap(y, p.ny);
         const double wyz = s3.s[1].w[b] * s3.s[2].w[c];
         for (int a = 0; a < n; ++a) {
-          const double* v = &u[at(s3.s[0].i0 + a - b0[0], y - b0[1], s3.s[2].i0 + c - b0[2])];
-          const double wt = s3.s[0].w[a] * wyz;
-          sum += wt * Eigen::Vector3d(v[0], v[1], v[2]);
+          const lattice::Macro m = lat.macro(wrap(s3.s[0].i0 + a, p.nx), y, z);
+          sum += s3.s[0].w[a] * wyz * Eigen::Vector3d(m.u[0], m.u[1], m.u[2]);
         }
       }
+    }
     U.col(i) = sum;
   }
 }

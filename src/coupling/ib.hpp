@@ -40,7 +40,8 @@ class Spreader {
 
 // Interpolates the lattice velocity (the Guo velocity, including the half-force shift of the
 // force field currently in the lattice; reference notes 6.6) to the nodes: seed eq. 11.
-// The velocity of the cells around the membrane is computed once into a block, then weighted.
+// From the populations at every stencil point: the reference for interpolate_kept, which the
+// coupled step uses.
 template <class T>
 void interpolate(const lattice::Lattice<T>& lat, const Points& X, Kernel k, Points& U);
 
