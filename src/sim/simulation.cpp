@@ -70,6 +70,16 @@ Simulation::Simulation(const RunSetup& s)
   A0_ = membrane::area(cell_.mesh.nodes, cell_.mesh.triangles);
 }
 
+template <class F>
+void Simulation::visit_coupling(F&& f) {
+  std::visit(
+      [&](auto& lat) {
+        using T = typename std::decay_t<decltype(lat)>::value_type;
+        f(lat, std::get<coupling::Spreader<T>>(spreader_));
+      },
+      lat_);
+}
+
 void Simulation::step() {
   using clock = std::chrono::steady_clock;
   auto seconds = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
@@ -78,12 +88,7 @@ void Simulation::step() {
   // the positions can be passed as they are.
   membrane_.forces(X_, F_);
   const auto t1 = clock::now();
-  std::visit(
-      [&](auto& lat) {
-        using T = typename std::decay_t<decltype(lat)>::value_type;
-        std::get<coupling::Spreader<T>>(spreader_).spread(X_, F_, lat);
-      },
-      lat_);
+  visit_coupling([&](auto& lat, auto& spreader) { spreader.spread(X_, F_, lat); });
   const auto t2 = clock::now();
   // The lattice step keeps the velocity its collisions used in the force's rows: the Guo
   // velocity of the state before the step, with the force just spread (reference notes 6.6,
@@ -92,12 +97,7 @@ void Simulation::step() {
   std::visit([](auto& l) { l.step(); }, lat_);
   t_star_ += units_.gammadot;
   const auto t3 = clock::now();
-  std::visit(
-      [&](const auto& lat) {
-        using T = typename std::decay_t<decltype(lat)>::value_type;
-        coupling::interpolate_kept(lat, std::get<coupling::Spreader<T>>(spreader_), U_);
-      },
-      lat_);
+  visit_coupling([&](const auto& lat, const auto& spreader) { coupling::interpolate_kept(lat, spreader, U_); });
   // A node faster than a lattice spacing per step (or not finite) means the explicit coupling
   // has blown up; stop before the nodes move.
   Eigen::Index worst = 0;

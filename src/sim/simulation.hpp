@@ -120,6 +120,10 @@ class Simulation {
   const StepTimes& times() const { return times_; }
 
  private:
+  // f(lattice, its spreader) in the setup's precision (defined in simulation.cpp, its only user).
+  template <class F>
+  void visit_coupling(F&& f);
+
   RunSetup setup_;
   LatticeUnits units_;
   membrane::Cell cell_;     // reference shape, centred at the origin
