@@ -67,11 +67,19 @@ void draw_panel(const Frame& f, const PanelView& v, int W, int H) {
   int kernel = index_of(kernel_items, 3, sc.kernel);
   ImGui::Combo("kernel", &kernel, kernel_items, 3);
   ImGui::TextUnformatted("effects");
-  // Two per row, in the order of the effect table.
+  // Two per row, in the order of the effect table; the second column starts past the widest
+  // left-hand label (half the panel cut "volume_constraint" short).
+  const ImGuiStyle& style = ImGui::GetStyle();
+  float widest = 0.0f;
   int column = 0;
+  for (const sim::EffectInfo& e : sim::effect_table)
+    if (column++ % 2 == 0) widest = std::max(widest, ImGui::CalcTextSize(e.name).x);
+  const float second = std::max(0.5f * w, style.WindowPadding.x + ImGui::GetFrameHeight() +
+                                               2.0f * style.ItemInnerSpacing.x + widest + style.ItemSpacing.x);
+  column = 0;
   for (const sim::EffectInfo& e : sim::effect_table) {
     bool on = sim::has(sc.effects, e.effect);
-    if (column++ % 2) ImGui::SameLine(0.5f * w);
+    if (column++ % 2) ImGui::SameLine(second);
     ImGui::Checkbox(e.name, &on);
   }
   int view = index_of(view_items, 2, v.view), colour = index_of(colour_items, 4, v.colour);
