@@ -31,6 +31,7 @@ add_library(rbcx_membrane STATIC
   membrane/elastic.cpp
   membrane/bending.cpp
   membrane/penalties.cpp
+  membrane/lanes.cpp
   membrane/triangle_terms.cpp
   membrane/membrane.cpp)
 target_include_directories(rbcx_membrane PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

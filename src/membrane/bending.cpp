@@ -35,7 +35,9 @@ Bending::Bending(const Mesh& ref, double kappa, BendingReference mode)
     const double theta0 = mode == BendingReference::shape
                               ? dihedral_angle(ref.nodes.col(a), ref.nodes.col(b), ref.nodes.col(c), ref.nodes.col(d))
                               : 0.0;
-    hinges_.push_back({a, b, c, d, std::cos(theta0), std::sin(theta0)});
+    hinges_.push_back({{a, b, c, d}});
+    cos0_.push_back(std::cos(theta0));
+    sin0_.push_back(std::sin(theta0));
   }
   energy_.resize(hinges_.size());
 }
@@ -85,55 +87,63 @@ template <class V>
 }
 }  // namespace
 
-double Bending::accumulate(const Points& x, Points* f) const {
+double Bending::accumulate(const Lanes* X, Lanes* F) const {
   const int nh = static_cast<int>(hinges_.size());
-  const double* X = x.data();
-  double* F = f ? f->data() : nullptr;
   double* E = energy_.data();
-  const bool forces = f != nullptr;
+  const bool forces = F != nullptr;
   // Blocks of four hinges in vector lanes, then the rest one by one: the same arithmetic. The
   // corner forces go straight into f, hinge by hinge: the order of the sums is fixed, and the
   // positions and forces stay in cache where a contribution buffer would not (after a lattice
   // sweep it came from memory: a third of the term's time in a coupled step).
-  auto run = [&](auto zero, int k0, int lanes) {
+  auto run = [&](auto zero, int k0) {
     using V = decltype(zero);
+    constexpr int lanes = sizeof(V) / sizeof(double);
     V p[12], out[12], cos0, sin0;
-    for (int l = 0; l < lanes; ++l) {
-      const Hinge& h = hinges_[k0 + l];
-      const int corner[4] = {h.a, h.b, h.c, h.d};
-      for (int j = 0; j < 4; ++j)
-        for (int a = 0; a < 3; ++a) lane(p[3 * j + a], l) = X[3 * corner[j] + a];
-      lane(cos0, l) = h.cos0;
-      lane(sin0, l) = h.sin0;
+    for (int j = 0; j < 4; ++j) {
+      int idx[lanes];
+      for (int l = 0; l < lanes; ++l) idx[l] = hinges_[k0 + l].v[j];
+      gather(X, idx, p[3 * j], p[3 * j + 1], p[3 * j + 2]);
     }
+    for (int l = 0; l < lanes; ++l) lane(cos0, l) = cos0_[k0 + l], lane(sin0, l) = sin0_[k0 + l];
     V e = hinge(p, cos0, sin0, kb_, forces, out);
-    for (int l = 0; l < lanes; ++l) {
-      E[k0 + l] = lane(e, l);
-      if (!forces) continue;
-      const Hinge& h = hinges_[k0 + l];
-      const int corner[4] = {h.a, h.b, h.c, h.d};
-      for (int j = 0; j < 4; ++j)
-        for (int a = 0; a < 3; ++a) F[3 * corner[j] + a] += lane(out[3 * j + a], l);
-    }
+    for (int l = 0; l < lanes; ++l) E[k0 + l] = lane(e, l);
+    if (!forces) return;
+    Lanes r[4][lanes];
+    for (int j = 0; j < 4; ++j) quads_of(out[3 * j], out[3 * j + 1], out[3 * j + 2], r[j]);
+    for (int l = 0; l < lanes; ++l)
+      for (int j = 0; j < 4; ++j) F[hinges_[k0 + l].v[j]] += r[j][l];
   };
   int k = 0;
-  for (; k + lane_count <= nh; k += lane_count) run(Lanes{}, k, lane_count);
-  for (; k < nh; ++k) run(0.0, k, 1);
+  for (; k + lane_count <= nh; k += lane_count) run(Lanes{}, k);
+  for (; k < nh; ++k) run(0.0, k);
   double energy = 0.0;
   for (double e : energy_) energy += e;
   return energy;
 }
 
-double Bending::add_forces(const Points& x, Points& f) const { return accumulate(x, &f); }
-double Bending::energy(const Points& x) const { return accumulate(x, nullptr); }
+double Bending::add_forces(const NodeQuads& x, NodeQuads& f) const { return accumulate(x.data(), f.data()); }
+
+double Bending::add_forces(const Points& x, Points& f) const {
+  to_quads(x, xq_);
+  fq_.assign(xq_.size(), Lanes{});
+  const double e = accumulate(xq_.data(), fq_.data());
+  add_quads(fq_, f);
+  return e;
+}
+
+double Bending::energy(const Points& x) const {
+  to_quads(x, xq_);
+  return accumulate(xq_.data(), nullptr);
+}
 
 std::vector<double> Bending::mean_curvature(const Points& x) const {
   const Eigen::Index n = x.cols();
   std::vector<double> H(static_cast<std::size_t>(n), 0.0), A(static_cast<std::size_t>(n), 0.0);
   for (const Hinge& h : hinges_) {
-    const double w = dihedral_angle(x.col(h.a), x.col(h.b), x.col(h.c), x.col(h.d)) * (x.col(h.b) - x.col(h.a)).norm();
-    H[h.a] += 0.25 * w;
-    H[h.b] += 0.25 * w;
+    const auto [a, b, c, d] = h.v;
+    const double w = dihedral_angle(x.col(a), x.col(b), x.col(c), x.col(d)) * (x.col(b) - x.col(a)).norm();
+    H[a] += 0.25 * w;
+    H[b] += 0.25 * w;
   }
   for (const Triangle& t : tri_) {
     const double a = 0.5 * (x.col(t[1]) - x.col(t[0])).cross(x.col(t[2]) - x.col(t[0])).norm() / 3.0;

@@ -15,6 +15,7 @@
 // within 4% at levels 3-5.
 #include <vector>
 
+#include "membrane/lanes.hpp"
 #include "membrane/mesh.hpp"
 
 namespace rbcx::membrane {
@@ -30,6 +31,7 @@ class Bending {
 
   // Adds forces, returns energy; not for concurrent calls on one object.
   double add_forces(const Points& x, Points& f) const;
+  double add_forces(const NodeQuads& x, NodeQuads& f) const;  // the same on quads (Membrane::forces)
   double energy(const Points& x) const;
   // Discrete mean curvature H_i = (1 / 4 A_i) sum over edges at i of theta_e |e| (Steiner's
   // formula shared between the edge's two ends; A_i = one third of the adjacent triangle areas).
@@ -38,14 +40,16 @@ class Bending {
   double kb() const { return kb_; }
 
  private:
+  // Per hinge: edge (a, b), wings c, d: triangle (a, b, c) and triangle (b, a, d), both
+  // counter-clockwise; cos and sin of the reference angle theta0 (in arrays, four at a load).
   struct Hinge {
-    int a, b;     // the edge
-    int c, d;     // wings: triangle (a, b, c) and triangle (b, a, d), both counter-clockwise
-    double cos0, sin0;  // of the reference angle theta0
+    int v[4];  // a, b, c, d
   };
-  double accumulate(const Points& x, Points* f) const;
+  double accumulate(const Lanes* x, Lanes* f) const;
 
   std::vector<Hinge> hinges_;
+  std::vector<double> cos0_, sin0_;
+  mutable NodeQuads xq_, fq_;  // add_forces(Points) and energy() convert through these
   std::vector<Triangle> tri_;
   mutable std::vector<double> energy_;  // per hinge
   double kb_;

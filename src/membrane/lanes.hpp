@@ -5,6 +5,9 @@
 // templates on the value type and run on `Lanes` for blocks of four elements and on double for
 // the rest. Each lane computes exactly what the double version computes.
 #include <cmath>
+#include <vector>
+
+#include "membrane/mesh.hpp"
 
 namespace rbcx::membrane {
 
@@ -17,5 +20,46 @@ inline Lanes lane_sqrt(Lanes v) { return Lanes{std::sqrt(v[0]), std::sqrt(v[1]),
 // v[l] for lane l of a Lanes, v itself for a double.
 inline double& lane(double& v, int) { return v; }
 inline double& lane(Lanes& v, int l) { return reinterpret_cast<double*>(&v)[l]; }
+
+// Node coordinates as (x, y, z, 0) quads, one vector per node. Four elements' corner j are then
+// four vector loads and a 4 x 4 transpose, and their forces a transpose and four vector
+// additions: with scalar loads into lanes (12 per corner, each read back through the stack)
+// and scalar adds out of them, the element loops spent more time moving numbers than on the
+// mechanics.
+using NodeQuads = std::vector<Lanes>;
+void to_quads(const Points& x, NodeQuads& q);    // q = x, sized to fit
+void add_quads(const NodeQuads& q, Points& f);   // f += q
+
+using LaneIndex = long long __attribute__((vector_size(32)));
+
+// Corner coordinates of four elements: x[l], y[l], z[l] of node idx[l].
+[[gnu::always_inline]] inline void gather(const Lanes* q, const int (&idx)[4], Lanes& x, Lanes& y, Lanes& z) {
+  const Lanes r0 = q[idx[0]], r1 = q[idx[1]], r2 = q[idx[2]], r3 = q[idx[3]];
+  const Lanes t0 = __builtin_shuffle(r0, r1, LaneIndex{0, 4, 2, 6});  // x0 x1 z0 z1
+  const Lanes t1 = __builtin_shuffle(r0, r1, LaneIndex{1, 5, 3, 7});  // y0 y1 .  .
+  const Lanes t2 = __builtin_shuffle(r2, r3, LaneIndex{0, 4, 2, 6});  // x2 x3 z2 z3
+  const Lanes t3 = __builtin_shuffle(r2, r3, LaneIndex{1, 5, 3, 7});  // y2 y3 .  .
+  x = __builtin_shuffle(t0, t2, LaneIndex{0, 1, 4, 5});
+  y = __builtin_shuffle(t1, t3, LaneIndex{0, 1, 4, 5});
+  z = __builtin_shuffle(t0, t2, LaneIndex{2, 3, 6, 7});
+}
+[[gnu::always_inline]] inline void gather(const Lanes* q, const int (&idx)[1], double& x, double& y, double& z) {
+  const Lanes& r = q[idx[0]];
+  x = r[0], y = r[1], z = r[2];
+}
+
+// The inverse: the quad (x[l], y[l], z[l], 0) of each lane l, to be added to node idx[l].
+[[gnu::always_inline]] inline void quads_of(Lanes x, Lanes y, Lanes z, Lanes (&r)[4]) {
+  const Lanes zero{};
+  const Lanes t0 = __builtin_shuffle(x, y, LaneIndex{0, 4, 2, 6});     // x0 y0 x2 y2
+  const Lanes t1 = __builtin_shuffle(x, y, LaneIndex{1, 5, 3, 7});     // x1 y1 x3 y3
+  const Lanes t2 = __builtin_shuffle(z, zero, LaneIndex{0, 4, 2, 6});  // z0 0 z2 0
+  const Lanes t3 = __builtin_shuffle(z, zero, LaneIndex{1, 5, 3, 7});  // z1 0 z3 0
+  r[0] = __builtin_shuffle(t0, t2, LaneIndex{0, 1, 4, 5});
+  r[1] = __builtin_shuffle(t1, t3, LaneIndex{0, 1, 4, 5});
+  r[2] = __builtin_shuffle(t0, t2, LaneIndex{2, 3, 6, 7});
+  r[3] = __builtin_shuffle(t1, t3, LaneIndex{2, 3, 6, 7});
+}
+[[gnu::always_inline]] inline void quads_of(double x, double y, double z, Lanes (&r)[1]) { r[0] = Lanes{x, y, z, 0.0}; }
 
 }  // namespace rbcx::membrane

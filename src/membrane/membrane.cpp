@@ -13,15 +13,19 @@ Membrane::Membrane(const Mesh& ref, const MembraneParams& p) {
 }
 
 EnergyBudget Membrane::forces(const Points& x, Points& f) const {
-  f.setZero(3, x.cols());
+  // Both passes on the nodes as quads (lanes.hpp): converted once here, not once per term.
+  to_quads(x, xq_);
+  fq_.assign(xq_.size(), Lanes{});
   EnergyBudget e;
   if (triangles_) {
-    const TriangleEnergies t = triangles_->add_forces(x, f);
+    const TriangleEnergies t = triangles_->add_forces(xq_, fq_);
     e.elastic = t.elastic;
     e.area = t.area;
     e.volume = t.volume;
   }
-  if (bending_) e.bending = bending_->add_forces(x, f);
+  if (bending_) e.bending = bending_->add_forces(xq_, fq_);
+  f.setZero(3, x.cols());
+  add_quads(fq_, f);
   return e;
 }
 

@@ -32,6 +32,7 @@ class Membrane {
 
   // Overwrites f (resized to 3 x Nn) with the total nodal force; returns the energy per term.
   // The triangle terms (elastic, area, volume) in one pass (triangle_terms.hpp), then bending.
+  // Not for concurrent calls on one object.
   EnergyBudget forces(const Points& x, Points& f) const;
   EnergyBudget energy(const Points& x) const;
 
@@ -46,6 +47,7 @@ class Membrane {
   std::optional<AreaPenalty> area_;
   std::optional<VolumePenalty> volume_;
   std::optional<TriangleTerms> triangles_;  // the three above in one pass, for forces()
+  mutable NodeQuads xq_, fq_;               // forces() works on these
 };
 
 }  // namespace rbcx::membrane

@@ -19,9 +19,17 @@ TriangleTerms::TriangleTerms(const Mesh& ref, const std::optional<ElasticLaw>& l
   for (const Triangle& t : tri_) ref_.push_back(elastic_element(ref.nodes, t));
 }
 
+TriangleEnergies TriangleTerms::add_forces(const NodeQuads& x, NodeQuads& f) const {
+  if (!law_) return accumulate<Skalak>(nullptr, x.data(), f.data());
+  return std::visit([&](const auto& law) { return accumulate(&law, x.data(), f.data()); }, *law_);
+}
+
 TriangleEnergies TriangleTerms::add_forces(const Points& x, Points& f) const {
-  if (!law_) return accumulate<Skalak>(nullptr, x, f);
-  return std::visit([&](const auto& law) { return accumulate(&law, x, f); }, *law_);
+  to_quads(x, xq_);
+  fq_.assign(xq_.size(), Lanes{});
+  const TriangleEnergies e = add_forces(xq_, fq_);
+  add_quads(fq_, f);
+  return e;
 }
 
 namespace {
@@ -106,16 +114,17 @@ template <class V, class Law>
 }  // namespace
 
 template <class Law>
-TriangleEnergies TriangleTerms::accumulate(const Law* law, const Points& x, Points& f) const {
+TriangleEnergies TriangleTerms::accumulate(const Law* law, const Lanes* X, Lanes* F) const {
   const int nt = static_cast<int>(tri_.size());
-  const double* X = x.data();
-  double* F = f.data();
   // Corners (and reference data) of triangles k0 .. k0 + lanes - 1 into the lanes of `in`.
-  auto load = [&](auto& in, int k0, int lanes) {
+  auto load = [&](auto& in, int k0) {
+    constexpr int lanes = sizeof(in.A0) / sizeof(double);
+    for (int j = 0; j < 3; ++j) {
+      int idx[lanes];
+      for (int l = 0; l < lanes; ++l) idx[l] = tri_[k0 + l][j];
+      gather(X, idx, in.p[3 * j], in.p[3 * j + 1], in.p[3 * j + 2]);
+    }
     for (int l = 0; l < lanes; ++l) {
-      const Triangle& t = tri_[k0 + l];
-      for (int j = 0; j < 3; ++j)
-        for (int a = 0; a < 3; ++a) lane(in.p[3 * j + a], l) = X[3 * t[j] + a];
       const ElasticElement& m = ref_[k0 + l];
       lane(in.m11, l) = m.m11, lane(in.m12, l) = m.m12, lane(in.m22, l) = m.m22;
       lane(in.inv_det, l) = m.inv_det, lane(in.A0, l) = m.A0;
@@ -127,16 +136,17 @@ TriangleEnergies TriangleTerms::accumulate(const Law* law, const Points& x, Poin
   // are summed in triangle order (the same sums on any machine, whatever the lanes).
   if (k_area_ > 0.0 || k_volume_ > 0.0) {
     double A = 0.0, V6 = 0.0;
-    auto totals = [&](auto zero, int k0, int lanes) {
+    auto totals = [&](auto zero, int k0) {
+      constexpr int lanes = sizeof(zero) / sizeof(double);
       TriangleInput<decltype(zero)> in;
-      load(in, k0, lanes);
+      load(in, k0);
       decltype(zero) twice, six;
       area_volume(in.p, twice, six);
       for (int l = 0; l < lanes; ++l) A += lane(twice, l), V6 += lane(six, l);
     };
     int k = 0;
-    for (; k + lane_count <= nt; k += lane_count) totals(Lanes{}, k, lane_count);
-    for (; k < nt; ++k) totals(0.0, k, 1);
+    for (; k + lane_count <= nt; k += lane_count) totals(Lanes{}, k);
+    for (; k < nt; ++k) totals(0.0, k);
     A *= 0.5;
     const double V = V6 / 6.0;
     sw.global = k_area_ * (A - A0_) / A0_;
@@ -144,28 +154,29 @@ TriangleEnergies TriangleTerms::accumulate(const Law* law, const Points& x, Poin
     e.area = k_area_ * (A - A0_) * (A - A0_) / (2.0 * A0_);
     e.volume = k_volume_ * (V - V0_) * (V - V0_) / (2.0 * V0_);
   }
-  auto forces = [&](auto zero, int k0, int lanes) {
+  auto forces = [&](auto zero, int k0) {
     using V = decltype(zero);
+    constexpr int lanes = sizeof(V) / sizeof(double);
     TriangleInput<V> in;
-    load(in, k0, lanes);
+    load(in, k0);
     V out[9], local;
     V el = triangle(in, law, sw, out, local);
     // Straight into f, triangle by triangle (a fixed order; see Bending::accumulate).
+    Lanes r[3][lanes];
+    for (int j = 0; j < 3; ++j) quads_of(out[3 * j], out[3 * j + 1], out[3 * j + 2], r[j]);
     for (int l = 0; l < lanes; ++l) {
       e.elastic += lane(el, l);
       e.area += lane(local, l);
-      const Triangle& t = tri_[k0 + l];
-      for (int j = 0; j < 3; ++j)
-        for (int a = 0; a < 3; ++a) F[3 * t[j] + a] += lane(out[3 * j + a], l);
+      for (int j = 0; j < 3; ++j) F[tri_[k0 + l][j]] += r[j][l];
     }
   };
   int k = 0;
-  for (; k + lane_count <= nt; k += lane_count) forces(Lanes{}, k, lane_count);
-  for (; k < nt; ++k) forces(0.0, k, 1);
+  for (; k + lane_count <= nt; k += lane_count) forces(Lanes{}, k);
+  for (; k < nt; ++k) forces(0.0, k);
   return e;
 }
 
-template TriangleEnergies TriangleTerms::accumulate<Skalak>(const Skalak*, const Points&, Points&) const;
-template TriangleEnergies TriangleTerms::accumulate<NeoHookean>(const NeoHookean*, const Points&, Points&) const;
+template TriangleEnergies TriangleTerms::accumulate<Skalak>(const Skalak*, const Lanes*, Lanes*) const;
+template TriangleEnergies TriangleTerms::accumulate<NeoHookean>(const NeoHookean*, const Lanes*, Lanes*) const;
 
 }  // namespace rbcx::membrane

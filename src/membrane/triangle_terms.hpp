@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "membrane/elastic.hpp"
+#include "membrane/lanes.hpp"
 #include "membrane/mesh.hpp"
 
 namespace rbcx::membrane {
@@ -23,16 +24,19 @@ class TriangleTerms {
   TriangleTerms(const Mesh& reference, const std::optional<ElasticLaw>& law, double k_area, double k_local_area,
                 double k_volume);
   // Adds the forces of every term that is on to f (3 x Nn); returns their energies.
+  // Not for concurrent calls on one object.
   TriangleEnergies add_forces(const Points& x, Points& f) const;
+  TriangleEnergies add_forces(const NodeQuads& x, NodeQuads& f) const;  // the same on quads
 
  private:
   template <class Law>
-  TriangleEnergies accumulate(const Law* law, const Points& x, Points& f) const;
+  TriangleEnergies accumulate(const Law* law, const Lanes* x, Lanes* f) const;
 
   std::vector<Triangle> tri_;
   std::vector<ElasticElement> ref_;  // per triangle, also the local area penalty's a0 (A0)
   std::optional<ElasticLaw> law_;
   double k_area_, k_local_, k_volume_, A0_, V0_;
+  mutable NodeQuads xq_, fq_;  // add_forces(Points) converts through these
 };
 
 }  // namespace rbcx::membrane
