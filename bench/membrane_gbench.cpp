@@ -32,38 +32,45 @@ void run(benchmark::State& state, const Fixture& fx, const Term& term) {
                                                      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-void BM_Skalak(benchmark::State& st) {
-  const Fixture fx(static_cast<int>(st.range(0)));
-  run(st, fx, Elasticity(fx.cell.mesh, Skalak{1.0, 10.0}));
-}
-void BM_NeoHookean(benchmark::State& st) {
-  const Fixture fx(static_cast<int>(st.range(0)));
-  run(st, fx, Elasticity(fx.cell.mesh, NeoHookean{1.0}));
-}
-void BM_Bending(benchmark::State& st) {
-  const Fixture fx(static_cast<int>(st.range(0)));
-  run(st, fx, Bending(fx.cell.mesh, 0.01, BendingReference::shape));
-}
-void BM_AreaGlobalAndLocal(benchmark::State& st) {
-  const Fixture fx(static_cast<int>(st.range(0)));
-  run(st, fx, AreaPenalty(fx.cell.mesh, 1.0, 1.0));
-}
-void BM_Volume(benchmark::State& st) {
-  const Fixture fx(static_cast<int>(st.range(0)));
-  run(st, fx, VolumePenalty(fx.cell.mesh, 1.0));
-}
-// Everything at once through Membrane::forces, as a coupled step calls it.
-struct AllTerms {
+// Each term alone, and all at once, through Membrane::forces: what a coupled step calls (the
+// one-pass triangle terms and bending on node quads, conversions included). The per-term
+// classes (Elasticity, AreaPenalty, VolumePenalty) are the tests' reference, not timed here.
+struct Forces {
   Membrane m;
   mutable Points f;
   double add_forces(const Points& x, Points&) const { return m.forces(x, f).total(); }
 };
-void BM_AllTerms(benchmark::State& st) {
+MembraneParams nothing() {
+  MembraneParams p;
+  p.elastic = false;
+  return p;
+}
+void term(benchmark::State& st, const MembraneParams& p) {
   const Fixture fx(static_cast<int>(st.range(0)));
+  run(st, fx, Forces{Membrane(fx.cell.mesh, p), Points()});
+}
+void BM_Skalak(benchmark::State& st) { term(st, MembraneParams{Skalak{1.0, 10.0}}); }
+void BM_NeoHookean(benchmark::State& st) { term(st, MembraneParams{NeoHookean{1.0}}); }
+void BM_Bending(benchmark::State& st) {
+  MembraneParams p = nothing();
+  p.kappa = 0.01;
+  term(st, p);
+}
+void BM_AreaGlobalAndLocal(benchmark::State& st) {
+  MembraneParams p = nothing();
+  p.k_area = p.k_local_area = 1.0;
+  term(st, p);
+}
+void BM_Volume(benchmark::State& st) {
+  MembraneParams p = nothing();
+  p.k_volume = 1.0;
+  term(st, p);
+}
+void BM_AllTerms(benchmark::State& st) {
   MembraneParams p{Skalak{1.0, 10.0}};
   p.kappa = 0.01;
   p.k_area = p.k_local_area = p.k_volume = 1.0;
-  run(st, fx, AllTerms{Membrane(fx.cell.mesh, p), Points()});
+  term(st, p);
 }
 
 BENCHMARK(BM_Skalak)->DenseRange(3, 5)->UseRealTime();

@@ -21,7 +21,17 @@ double mean_edge(int level) {
 }
 }  // namespace
 
-StepBenchResult bench_step(int level, bool bending, double seconds) {
+const char* step_terms_name(StepTerms t) {
+  switch (t) {
+    case StepTerms::skalak: return "skalak";
+    case StepTerms::skalak_bending: return "skalak+bending";
+    case StepTerms::all: return "skalak+bending+area+volume";
+  }
+  return "?";
+}
+
+StepBenchResult bench_step(int level, StepTerms terms, double seconds) {
+  const bool bending = terms != StepTerms::skalak;
   sim::RunSetup s;
   s.flow.G = 0.2;
   s.flow.Re = 0.1;
@@ -29,6 +39,11 @@ StepBenchResult bench_step(int level, bool bending, double seconds) {
   s.flow.bending = bending ? 0.01 : 0.0;
   s.cell.level = level;
   s.C = 10.0;
+  if (terms == StepTerms::all) {
+    // The G = 0.2 validation scene's area constraint, and a volume penalty as stiff.
+    s.area_modulus = 34.0;
+    s.volume_modulus = 34.0;
+  }
   sim::Simulation run(s);
   run.run(2);
   const sim::StepTimes before = run.times();
@@ -41,6 +56,7 @@ StepBenchResult bench_step(int level, bool bending, double seconds) {
   r.level = level;
   r.nodes = run.cell().mesh.size();
   r.n = run.units().n;
+  r.terms = terms;
   r.bending = bending;
   r.steps = steps;
   const double k = 1e3 / static_cast<double>(steps);
@@ -72,6 +88,7 @@ StepBenchResult bench_step(int level, bool bending, double seconds) {
   }
   r.bare_lattice_ms = since(b0) * 1e3 / static_cast<double>(bs);
   r.non_lattice_fraction = (r.step_ms - r.lattice_ms) / r.step_ms;
+  r.membrane_share = r.membrane_ms / r.bare_lattice_ms;
   return r;
 }
 

@@ -36,10 +36,10 @@ Bending::Bending(const Mesh& ref, double kappa, BendingReference mode)
                               ? dihedral_angle(ref.nodes.col(a), ref.nodes.col(b), ref.nodes.col(c), ref.nodes.col(d))
                               : 0.0;
     hinges_.push_back({{a, b, c, d}});
+    corners_.push_back({{node_offset(a), node_offset(b), node_offset(c), node_offset(d)}});
     cos0_.push_back(std::cos(theta0));
     sin0_.push_back(std::sin(theta0));
   }
-  energy_.resize(hinges_.size());
 }
 
 namespace {
@@ -89,36 +89,35 @@ template <class V>
 
 double Bending::accumulate(const Lanes* X, Lanes* F) const {
   const int nh = static_cast<int>(hinges_.size());
-  double* E = energy_.data();
   const bool forces = F != nullptr;
   // Blocks of four hinges in vector lanes, then the rest one by one: the same arithmetic. The
   // corner forces go straight into f, hinge by hinge: the order of the sums is fixed, and the
   // positions and forces stay in cache where a contribution buffer would not (after a lattice
-  // sweep it came from memory: a third of the term's time in a coupled step).
-  auto run = [&](auto zero, int k0) {
+  // sweep it came from memory: a third of the term's time in a coupled step). Energies are
+  // summed per lane, then the lanes and the rest: a fixed order too.
+  auto run = [&](auto zero, int k0, auto& total) {
     using V = decltype(zero);
     constexpr int lanes = sizeof(V) / sizeof(double);
     V p[12], out[12], cos0, sin0;
     for (int j = 0; j < 4; ++j) {
-      int idx[lanes];
-      for (int l = 0; l < lanes; ++l) idx[l] = hinges_[k0 + l].v[j];
-      gather(X, idx, p[3 * j], p[3 * j + 1], p[3 * j + 2]);
+      NodeOffset off[lanes];
+      for (int l = 0; l < lanes; ++l) off[l] = corners_[k0 + l].v[j];
+      gather(X, off, p[3 * j], p[3 * j + 1], p[3 * j + 2]);
     }
     for (int l = 0; l < lanes; ++l) lane(cos0, l) = cos0_[k0 + l], lane(sin0, l) = sin0_[k0 + l];
-    V e = hinge(p, cos0, sin0, kb_, forces, out);
-    for (int l = 0; l < lanes; ++l) E[k0 + l] = lane(e, l);
+    total += hinge(p, cos0, sin0, kb_, forces, out);
     if (!forces) return;
     Lanes r[4][lanes];
     for (int j = 0; j < 4; ++j) quads_of(out[3 * j], out[3 * j + 1], out[3 * j + 2], r[j]);
     for (int l = 0; l < lanes; ++l)
-      for (int j = 0; j < 4; ++j) F[hinges_[k0 + l].v[j]] += r[j][l];
+      for (int j = 0; j < 4; ++j) at(F, corners_[k0 + l].v[j]) += r[j][l];
   };
+  Lanes sum{};
+  double rest = 0.0;
   int k = 0;
-  for (; k + lane_count <= nh; k += lane_count) run(Lanes{}, k);
-  for (; k < nh; ++k) run(0.0, k);
-  double energy = 0.0;
-  for (double e : energy_) energy += e;
-  return energy;
+  for (; k + lane_count <= nh; k += lane_count) run(Lanes{}, k, sum);
+  for (; k < nh; ++k) run(0.0, k, rest);
+  return (sum[0] + sum[1]) + (sum[2] + sum[3]) + rest;
 }
 
 double Bending::add_forces(const NodeQuads& x, NodeQuads& f) const { return accumulate(x.data(), f.data()); }

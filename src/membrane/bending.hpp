@@ -45,13 +45,16 @@ class Bending {
   struct Hinge {
     int v[4];  // a, b, c, d
   };
+  struct HingeCorners {
+    NodeOffset v[4];  // a, b, c, d as offsets into NodeQuads
+  };
   double accumulate(const Lanes* x, Lanes* f) const;
 
   std::vector<Hinge> hinges_;
+  std::vector<HingeCorners> corners_;
   std::vector<double> cos0_, sin0_;
   mutable NodeQuads xq_, fq_;  // add_forces(Points) and energy() convert through these
   std::vector<Triangle> tri_;
-  mutable std::vector<double> energy_;  // per hinge
   double kb_;
 };
 

@@ -5,6 +5,7 @@
 // templates on the value type and run on `Lanes` for blocks of four elements and on double for
 // the rest. Each lane computes exactly what the double version computes.
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "membrane/mesh.hpp"
@@ -32,9 +33,21 @@ void add_quads(const NodeQuads& q, Points& f);   // f += q
 
 using LaneIndex = long long __attribute__((vector_size(32)));
 
-// Corner coordinates of four elements: x[l], y[l], z[l] of node idx[l].
-[[gnu::always_inline]] inline void gather(const Lanes* q, const int (&idx)[4], Lanes& x, Lanes& y, Lanes& z) {
-  const Lanes r0 = q[idx[0]], r1 = q[idx[1]], r2 = q[idx[2]], r3 = q[idx[3]];
+// A node's place in a NodeQuads as a byte offset: the element loops keep their corners so, as
+// an index cost two instructions per corner and access (sign extension, scaling by 32 bytes;
+// x86 addressing scales by 8 at most), a tenth of the loops' instructions.
+using NodeOffset = std::uint32_t;
+inline NodeOffset node_offset(int node) { return static_cast<NodeOffset>(node) * sizeof(Lanes); }
+[[gnu::always_inline]] inline const Lanes& at(const Lanes* q, NodeOffset o) {
+  return *reinterpret_cast<const Lanes*>(reinterpret_cast<const char*>(q) + o);
+}
+[[gnu::always_inline]] inline Lanes& at(Lanes* q, NodeOffset o) {
+  return *reinterpret_cast<Lanes*>(reinterpret_cast<char*>(q) + o);
+}
+
+// Corner coordinates of four elements: x[l], y[l], z[l] of the node at off[l].
+[[gnu::always_inline]] inline void gather(const Lanes* q, const NodeOffset (&off)[4], Lanes& x, Lanes& y, Lanes& z) {
+  const Lanes r0 = at(q, off[0]), r1 = at(q, off[1]), r2 = at(q, off[2]), r3 = at(q, off[3]);
   const Lanes t0 = __builtin_shuffle(r0, r1, LaneIndex{0, 4, 2, 6});  // x0 x1 z0 z1
   const Lanes t1 = __builtin_shuffle(r0, r1, LaneIndex{1, 5, 3, 7});  // y0 y1 .  .
   const Lanes t2 = __builtin_shuffle(r2, r3, LaneIndex{0, 4, 2, 6});  // x2 x3 z2 z3
@@ -43,12 +56,12 @@ using LaneIndex = long long __attribute__((vector_size(32)));
   y = __builtin_shuffle(t1, t3, LaneIndex{0, 1, 4, 5});
   z = __builtin_shuffle(t0, t2, LaneIndex{2, 3, 6, 7});
 }
-[[gnu::always_inline]] inline void gather(const Lanes* q, const int (&idx)[1], double& x, double& y, double& z) {
-  const Lanes& r = q[idx[0]];
+[[gnu::always_inline]] inline void gather(const Lanes* q, const NodeOffset (&off)[1], double& x, double& y, double& z) {
+  const Lanes& r = at(q, off[0]);
   x = r[0], y = r[1], z = r[2];
 }
 
-// The inverse: the quad (x[l], y[l], z[l], 0) of each lane l, to be added to node idx[l].
+// The inverse: the quad (x[l], y[l], z[l], 0) of each lane l, to be added to its node.
 [[gnu::always_inline]] inline void quads_of(Lanes x, Lanes y, Lanes z, Lanes (&r)[4]) {
   const Lanes zero{};
   const Lanes t0 = __builtin_shuffle(x, y, LaneIndex{0, 4, 2, 6});     // x0 y0 x2 y2

@@ -16,7 +16,10 @@ TriangleTerms::TriangleTerms(const Mesh& ref, const std::optional<ElasticLaw>& l
       A0_(area(ref.nodes, ref.triangles)),
       V0_(volume(ref.nodes, ref.triangles)) {
   ref_.reserve(tri_.size());
-  for (const Triangle& t : tri_) ref_.push_back(elastic_element(ref.nodes, t));
+  for (const Triangle& t : tri_) {
+    ref_.push_back(elastic_element(ref.nodes, t));
+    corners_.push_back({node_offset(t[0]), node_offset(t[1]), node_offset(t[2])});
+  }
 }
 
 TriangleEnergies TriangleTerms::add_forces(const NodeQuads& x, NodeQuads& f) const {
@@ -120,9 +123,9 @@ TriangleEnergies TriangleTerms::accumulate(const Law* law, const Lanes* X, Lanes
   auto load = [&](auto& in, int k0) {
     constexpr int lanes = sizeof(in.A0) / sizeof(double);
     for (int j = 0; j < 3; ++j) {
-      int idx[lanes];
-      for (int l = 0; l < lanes; ++l) idx[l] = tri_[k0 + l][j];
-      gather(X, idx, in.p[3 * j], in.p[3 * j + 1], in.p[3 * j + 2]);
+      NodeOffset off[lanes];
+      for (int l = 0; l < lanes; ++l) off[l] = corners_[k0 + l][j];
+      gather(X, off, in.p[3 * j], in.p[3 * j + 1], in.p[3 * j + 2]);
     }
     for (int l = 0; l < lanes; ++l) {
       const ElasticElement& m = ref_[k0 + l];
@@ -167,7 +170,7 @@ TriangleEnergies TriangleTerms::accumulate(const Law* law, const Lanes* X, Lanes
     for (int l = 0; l < lanes; ++l) {
       e.elastic += lane(el, l);
       e.area += lane(local, l);
-      for (int j = 0; j < 3; ++j) F[tri_[k0 + l][j]] += r[j][l];
+      for (int j = 0; j < 3; ++j) at(F, corners_[k0 + l][j]) += r[j][l];
     }
   };
   int k = 0;

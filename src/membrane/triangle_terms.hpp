@@ -33,6 +33,7 @@ class TriangleTerms {
   TriangleEnergies accumulate(const Law* law, const Lanes* x, Lanes* f) const;
 
   std::vector<Triangle> tri_;
+  std::vector<std::array<NodeOffset, 3>> corners_;  // tri_ as offsets into NodeQuads
   std::vector<ElasticElement> ref_;  // per triangle, also the local area penalty's a0 (A0)
   std::optional<ElasticLaw> law_;
   double k_area_, k_local_, k_volume_, A0_, V0_;
