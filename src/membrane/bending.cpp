@@ -117,7 +117,7 @@ double Bending::accumulate(const Lanes* X, Lanes* F) const {
   int k = 0;
   for (; k + lane_count <= nh; k += lane_count) run(Lanes{}, k, sum);
   for (; k < nh; ++k) run(0.0, k, rest);
-  return (sum[0] + sum[1]) + (sum[2] + sum[3]) + rest;
+  return lane_sum(sum) + rest;
 }
 
 double Bending::add_forces(const NodeQuads& x, NodeQuads& f) const { return accumulate(x.data(), f.data()); }

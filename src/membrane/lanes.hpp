@@ -18,6 +18,9 @@ inline constexpr int lane_count = 4;
 inline double lane_sqrt(double v) { return std::sqrt(v); }
 inline Lanes lane_sqrt(Lanes v) { return Lanes{std::sqrt(v[0]), std::sqrt(v[1]), std::sqrt(v[2]), std::sqrt(v[3])}; }
 
+// Sum of the lanes, in a fixed order.
+inline double lane_sum(Lanes v) { return (v[0] + v[1]) + (v[2] + v[3]); }
+
 // v[l] for lane l of a Lanes, v itself for a double.
 inline double& lane(double& v, int) { return v; }
 inline double& lane(Lanes& v, int l) { return reinterpret_cast<double*>(&v)[l]; }

@@ -135,47 +135,51 @@ TriangleEnergies TriangleTerms::accumulate(const Law* law, const Lanes* X, Lanes
   };
   TriangleEnergies e;
   Switches sw{law != nullptr, k_area_ > 0.0 || k_local_ > 0.0, k_local_ > 0.0, k_volume_ > 0.0, 0.0, 0.0, k_local_};
-  // The global penalties need the totals before any force: a first pass. Per-triangle values
-  // are summed in triangle order (the same sums on any machine, whatever the lanes).
+  // The global penalties need the totals before any force: a first pass. Sums (here and of the
+  // energies below) run per lane, then over the lanes and the rest: the same order on any
+  // machine, and no chain of scalar additions for the loop to wait on.
   if (k_area_ > 0.0 || k_volume_ > 0.0) {
-    double A = 0.0, V6 = 0.0;
-    auto totals = [&](auto zero, int k0) {
-      constexpr int lanes = sizeof(zero) / sizeof(double);
+    Lanes A4{}, V4{};
+    double A1 = 0.0, V1 = 0.0;
+    auto totals = [&](auto zero, int k0, auto& A, auto& V6) {
       TriangleInput<decltype(zero)> in;
       load(in, k0);
       decltype(zero) twice, six;
       area_volume(in.p, twice, six);
-      for (int l = 0; l < lanes; ++l) A += lane(twice, l), V6 += lane(six, l);
+      A += twice;
+      V6 += six;
     };
     int k = 0;
-    for (; k + lane_count <= nt; k += lane_count) totals(Lanes{}, k);
-    for (; k < nt; ++k) totals(0.0, k);
-    A *= 0.5;
-    const double V = V6 / 6.0;
+    for (; k + lane_count <= nt; k += lane_count) totals(Lanes{}, k, A4, V4);
+    for (; k < nt; ++k) totals(0.0, k, A1, V1);
+    const double A = 0.5 * (lane_sum(A4) + A1);
+    const double V = (lane_sum(V4) + V1) / 6.0;
     sw.global = k_area_ * (A - A0_) / A0_;
     sw.sv = k_volume_ * (V - V0_) / V0_;
     e.area = k_area_ * (A - A0_) * (A - A0_) / (2.0 * A0_);
     e.volume = k_volume_ * (V - V0_) * (V - V0_) / (2.0 * V0_);
   }
-  auto forces = [&](auto zero, int k0) {
+  Lanes elastic4{}, local4{};
+  double elastic1 = 0.0, local1 = 0.0;
+  auto forces = [&](auto zero, int k0, auto& elastic, auto& local_area) {
     using V = decltype(zero);
     constexpr int lanes = sizeof(V) / sizeof(double);
     TriangleInput<V> in;
     load(in, k0);
     V out[9], local;
-    V el = triangle(in, law, sw, out, local);
+    elastic += triangle(in, law, sw, out, local);
+    local_area += local;
     // Straight into f, triangle by triangle (a fixed order; see Bending::accumulate).
     Lanes r[3][lanes];
     for (int j = 0; j < 3; ++j) quads_of(out[3 * j], out[3 * j + 1], out[3 * j + 2], r[j]);
-    for (int l = 0; l < lanes; ++l) {
-      e.elastic += lane(el, l);
-      e.area += lane(local, l);
+    for (int l = 0; l < lanes; ++l)
       for (int j = 0; j < 3; ++j) at(F, corners_[k0 + l][j]) += r[j][l];
-    }
   };
   int k = 0;
-  for (; k + lane_count <= nt; k += lane_count) forces(Lanes{}, k);
-  for (; k < nt; ++k) forces(0.0, k);
+  for (; k + lane_count <= nt; k += lane_count) forces(Lanes{}, k, elastic4, local4);
+  for (; k < nt; ++k) forces(0.0, k, elastic1, local1);
+  e.elastic = lane_sum(elastic4) + elastic1;
+  e.area += lane_sum(local4) + local1;
   return e;
 }
 
