@@ -104,7 +104,8 @@ double Bending::accumulate(const Lanes* X, Lanes* F) const {
       for (int l = 0; l < lanes; ++l) off[l] = corners_[k0 + l].v[j];
       gather(X, off, p[3 * j], p[3 * j + 1], p[3 * j + 2]);
     }
-    for (int l = 0; l < lanes; ++l) lane(cos0, l) = cos0_[k0 + l], lane(sin0, l) = sin0_[k0 + l];
+    load_lanes(cos0_.data() + k0, cos0);
+    load_lanes(sin0_.data() + k0, sin0);
     total += hinge(p, cos0, sin0, kb_, forces, out);
     if (!forces) return;
     Lanes r[4][lanes];

@@ -18,6 +18,11 @@ inline constexpr int lane_count = 4;
 inline double lane_sqrt(double v) { return std::sqrt(v); }
 inline Lanes lane_sqrt(Lanes v) { return Lanes{std::sqrt(v[0]), std::sqrt(v[1]), std::sqrt(v[2]), std::sqrt(v[3])}; }
 
+// v = p[0 .. lanes - 1], one (unaligned) vector load for a Lanes: filling lanes one by one
+// goes through the stack, and the vector read back waits for the four scalar writes.
+inline void load_lanes(const double* p, double& v) { v = *p; }
+inline void load_lanes(const double* p, Lanes& v) { __builtin_memcpy(&v, p, sizeof v); }
+
 // Sum of the lanes, in a fixed order.
 inline double lane_sum(Lanes v) { return (v[0] + v[1]) + (v[2] + v[3]); }
 

@@ -15,9 +15,13 @@ TriangleTerms::TriangleTerms(const Mesh& ref, const std::optional<ElasticLaw>& l
       k_volume_(k_volume),
       A0_(area(ref.nodes, ref.triangles)),
       V0_(volume(ref.nodes, ref.triangles)) {
-  ref_.reserve(tri_.size());
   for (const Triangle& t : tri_) {
-    ref_.push_back(elastic_element(ref.nodes, t));
+    const ElasticElement m = elastic_element(ref.nodes, t);
+    m11_.push_back(m.m11);
+    m12_.push_back(m.m12);
+    m22_.push_back(m.m22);
+    inv_det_.push_back(m.inv_det);
+    tri_area0_.push_back(m.A0);
     corners_.push_back({node_offset(t[0]), node_offset(t[1]), node_offset(t[2])});
   }
 }
@@ -127,11 +131,11 @@ TriangleEnergies TriangleTerms::accumulate(const Law* law, const Lanes* X, Lanes
       for (int l = 0; l < lanes; ++l) off[l] = corners_[k0 + l][j];
       gather(X, off, in.p[3 * j], in.p[3 * j + 1], in.p[3 * j + 2]);
     }
-    for (int l = 0; l < lanes; ++l) {
-      const ElasticElement& m = ref_[k0 + l];
-      lane(in.m11, l) = m.m11, lane(in.m12, l) = m.m12, lane(in.m22, l) = m.m22;
-      lane(in.inv_det, l) = m.inv_det, lane(in.A0, l) = m.A0;
-    }
+    load_lanes(m11_.data() + k0, in.m11);
+    load_lanes(m12_.data() + k0, in.m12);
+    load_lanes(m22_.data() + k0, in.m22);
+    load_lanes(inv_det_.data() + k0, in.inv_det);
+    load_lanes(tri_area0_.data() + k0, in.A0);
   };
   TriangleEnergies e;
   Switches sw{law != nullptr, k_area_ > 0.0 || k_local_ > 0.0, k_local_ > 0.0, k_volume_ > 0.0, 0.0, 0.0, k_local_};

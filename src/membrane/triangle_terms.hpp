@@ -34,7 +34,9 @@ class TriangleTerms {
 
   std::vector<Triangle> tri_;
   std::vector<std::array<NodeOffset, 3>> corners_;  // tri_ as offsets into NodeQuads
-  std::vector<ElasticElement> ref_;  // per triangle, also the local area penalty's a0 (A0)
+  // The reference elements (elastic.hpp), field by field over the triangles so four load at
+  // once; A0 is also the local area penalty's a0.
+  std::vector<double> m11_, m12_, m22_, inv_det_, tri_area0_;
   std::optional<ElasticLaw> law_;
   double k_area_, k_local_, k_volume_, A0_, V0_;
   mutable NodeQuads xq_, fq_;  // add_forces(Points) converts through these
