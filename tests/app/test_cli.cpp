@@ -105,3 +105,26 @@ TEST(Cli, BenchLatticeJsonCarriesTheNamedFields) {
   EXPECT_GT(mean, 0.0);
   EXPECT_GE(best, mean);
 }
+
+TEST(Cli, BenchStepJsonNamesTheTermsAndTheMembraneShare) {
+  const Result r = rbcx("bench step --levels 2 --seconds 0.02 --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  // One row per set of terms, each with the fields scripts read, the older ones unchanged.
+  for (const char* t : {"\"bending\": false, \"terms\": \"skalak\"", "\"bending\": true, \"terms\": \"skalak+bending\"",
+                        "\"bending\": true, \"terms\": \"skalak+bending+area+volume\""})
+    EXPECT_THAT(r.out, HasSubstr(t));
+  for (const char* k : {"\"membrane_ms\": ", "\"bare_lattice_ms\": ", "\"non_lattice_fraction\": ", "\"membrane_share\": "})
+    EXPECT_THAT(r.out, HasSubstr(k));
+  // The share is the row's own membrane time over its bare lattice step.
+  const std::size_t row = r.out.find("\"terms\": \"skalak+bending\"");
+  ASSERT_NE(row, std::string::npos);
+  auto number = [&](const std::string& key) {
+    const std::size_t at = r.out.find("\"" + key + "\": ", row);
+    return at == std::string::npos ? -1.0 : std::stod(r.out.substr(at + key.size() + 4));
+  };
+  const double m = number("membrane_ms"), bare = number("bare_lattice_ms"), share = number("membrane_share");
+  ASSERT_GT(m, 0.0);
+  ASSERT_GT(bare, 0.0);
+  // Each printed to 4 decimals: the ratio of the printed values carries their rounding.
+  EXPECT_NEAR(share, m / bare, 5e-5 + (m / bare) * (5e-5 / m + 5e-5 / bare));
+}
