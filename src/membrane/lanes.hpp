@@ -26,10 +26,6 @@ inline void load_lanes(const double* p, Lanes& v) { __builtin_memcpy(&v, p, size
 // Sum of the lanes, in a fixed order.
 inline double lane_sum(Lanes v) { return (v[0] + v[1]) + (v[2] + v[3]); }
 
-// v[l] for lane l of a Lanes, v itself for a double.
-inline double& lane(double& v, int) { return v; }
-inline double& lane(Lanes& v, int l) { return reinterpret_cast<double*>(&v)[l]; }
-
 // Node coordinates as (x, y, z, 0) quads, one vector per node. Four elements' corner j are then
 // four vector loads and a 4 x 4 transpose, and their forces a transpose and four vector
 // additions: with scalar loads into lanes (12 per corner, each read back through the stack)

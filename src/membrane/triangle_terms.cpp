@@ -8,14 +8,13 @@ namespace rbcx::membrane {
 
 TriangleTerms::TriangleTerms(const Mesh& ref, const std::optional<ElasticLaw>& law, double k_area, double k_local_area,
                              double k_volume)
-    : tri_(ref.triangles),
-      law_(law),
+    : law_(law),
       k_area_(k_area),
       k_local_(k_local_area),
       k_volume_(k_volume),
       A0_(area(ref.nodes, ref.triangles)),
       V0_(volume(ref.nodes, ref.triangles)) {
-  for (const Triangle& t : tri_) {
+  for (const Triangle& t : ref.triangles) {
     const ElasticElement m = elastic_element(ref.nodes, t);
     m11_.push_back(m.m11);
     m12_.push_back(m.m12);
@@ -122,7 +121,7 @@ template <class V, class Law>
 
 template <class Law>
 TriangleEnergies TriangleTerms::accumulate(const Law* law, const Lanes* X, Lanes* F) const {
-  const int nt = static_cast<int>(tri_.size());
+  const int nt = static_cast<int>(corners_.size());
   // Corners (and reference data) of triangles k0 .. k0 + lanes - 1 into the lanes of `in`.
   auto load = [&](auto& in, int k0) {
     constexpr int lanes = sizeof(in.A0) / sizeof(double);

@@ -32,8 +32,7 @@ class TriangleTerms {
   template <class Law>
   TriangleEnergies accumulate(const Law* law, const Lanes* x, Lanes* f) const;
 
-  std::vector<Triangle> tri_;
-  std::vector<std::array<NodeOffset, 3>> corners_;  // tri_ as offsets into NodeQuads
+  std::vector<std::array<NodeOffset, 3>> corners_;  // per triangle, as offsets into NodeQuads
   // The reference elements (elastic.hpp), field by field over the triangles so four load at
   // once; A0 is also the local area penalty's a0.
   std::vector<double> m11_, m12_, m22_, inv_det_, tri_area0_;
