@@ -141,6 +141,11 @@ rbcx_target_defaults(rbcx_perf)
 add_executable(rbcx
   app/main.cpp
   app/cmd_bench.cpp
+  app/bench_args.cpp
+  app/cmd_bench_lattice.cpp
+  app/cmd_bench_step.cpp
+  app/cmd_bench_render.cpp
+  app/cmd_bench_play.cpp
   app/cmd_check.cpp
   app/cmd_run.cpp
   app/cmd_render.cpp

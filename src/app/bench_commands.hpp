@@ -1,0 +1,22 @@
+#pragma once
+// The `rbcx bench ...` commands (cmd_bench_*.cpp) and the argument parsing they share
+// (bench_args.cpp).
+#include <string>
+#include <vector>
+
+namespace rbcx::app {
+
+// "a,b,c" -> {"a", "b", "c"} (empty items dropped).
+std::vector<std::string> split(const std::string& s);
+// A comma-separated list of integers in [lo, hi]; UsageError naming `flag` otherwise.
+std::vector<int> int_list(const char* flag, const std::string& s, int lo, int hi);
+// --seconds: the minimum measuring time per configuration, in (0, 600].
+double seconds_arg(const std::string& v);
+
+// The benchmarks, each with argv[0] its own name (cmd_bench dispatches).
+int bench_lattice_cmd(int argc, char** argv);
+int bench_step_cmd(int argc, char** argv);
+int bench_render_cmd(int argc, char** argv);
+int bench_play_cmd(int argc, char** argv);
+
+}  // namespace rbcx::app

@@ -1,0 +1,103 @@
+// `rbcx bench lattice`: the D3Q19 step against the memory roofline (STREAM triad).
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "app/bench_commands.hpp"
+#include "app/commands.hpp"
+#include "bench/lattice_bench.hpp"
+#include "bench/stream.hpp"
+
+namespace rbcx::app {
+
+namespace {
+
+const char* lattice_usage =
+    "usage: rbcx bench lattice [--sizes 64,128] [--threads 1,2] [--precision double,float]\n"
+    "                          [--seconds S] [--no-force] [--json]\n"
+    "Measures the STREAM triad bandwidth, then the D3Q19 step (TRT, Guo force field,\n"
+    "moving walls) in million lattice updates per second (MLUPS) and as a fraction of the\n"
+    "triad bandwidth, counting 19 loads + 19 stores per cell (304 B double, 152 B float).\n";
+
+}  // namespace
+
+int bench_lattice_cmd(int argc, char** argv) {
+  std::vector<int> sizes{64, 128}, threads{1, 2};
+  std::vector<std::string> precisions{"double", "float"};
+  double seconds = 1.0;
+  bool json = false, force = true;
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    auto value = [&]() -> std::string {
+      if (a + 1 >= argc) throw UsageError{"bench", arg + " needs a value"};
+      return argv[++a];
+    };
+    if (arg == "--help" || arg == "-h") {
+      std::fputs(lattice_usage, stdout);
+      return 0;
+    } else if (arg == "--json") {
+      json = true;
+    } else if (arg == "--no-force") {
+      force = false;
+    } else if (arg == "--sizes") {
+      sizes = int_list("--sizes", value(), 4, 512);
+    } else if (arg == "--threads") {
+      threads = int_list("--threads", value(), 1, 256);
+    } else if (arg == "--precision") {
+      precisions = split(value());
+      for (const std::string& p : precisions)
+        if (p != "double" && p != "float")
+          throw UsageError{"bench", "--precision takes double and/or float, got '" + p + "'"};
+      if (precisions.empty()) throw UsageError{"bench", "--precision needs a value"};
+    } else if (arg == "--seconds") {
+      seconds = seconds_arg(value());
+    } else {
+      throw UsageError{"bench", "unknown option '" + arg + "' for `bench lattice`"};
+    }
+  }
+
+  // The triad is measured right before each configuration, so the ratio compares the kernel
+  // with what the memory system gives at that moment (this machine is shared and its bandwidth
+  // drifts by tens of percent over minutes).
+  if (!json)
+    std::printf("%6s %7s %9s %9s %10s %10s %10s %9s %11s\n", "size", "threads", "precision", "MLUPS", "B/update",
+                "GB/s", "triad GB/s", "roofline", "(mean run)");
+  std::vector<perf::LatticeBenchResult> results;
+  for (int s : sizes)
+    for (const std::string& prec : precisions)
+      for (int t : threads) {
+        perf::LatticeBenchConfig cfg;
+        cfg.size = s;
+        cfg.threads = t;
+        cfg.precision = prec;
+        cfg.force_field = force;
+        cfg.seconds = seconds;
+        const double triad = perf::stream_triad(t).bytes_per_second;
+        const perf::LatticeBenchResult r = perf::bench_lattice(cfg, triad);
+        results.push_back(r);
+        if (!json)
+          std::printf("%5d^3 %7d %9s %9.1f %10.0f %10.2f %10.2f %8.1f%% %10.1f%%\n", s, t, prec.c_str(), r.mlups,
+                      r.bytes_per_update, r.bandwidth * 1e-9, triad * 1e-9, 100.0 * r.roofline_fraction,
+                      100.0 * r.roofline_fraction_mean);
+        std::fflush(stdout);
+      }
+  if (json) {
+    std::printf("[\n");
+    for (std::size_t k = 0; k < results.size(); ++k) {
+      const auto& r = results[k];
+      std::printf(
+          "  {\"size\": %d, \"threads\": %d, \"precision\": \"%s\", \"force_field\": %s, \"steps\": %ld, "
+          "\"seconds\": %.6f, \"mlups\": %.3f, \"bytes_per_update\": %.0f, \"roofline_bytes\": %.0f, "
+          "\"bandwidth_gbs\": %.4f, \"stream_triad_gbs\": %.4f, \"roofline_fraction\": %.4f, "
+          "\"mlups_mean\": %.3f, \"roofline_fraction_mean\": %.4f}%s\n",
+          r.config.size, r.config.threads, r.config.precision.c_str(), r.config.force_field ? "true" : "false",
+          r.steps, r.seconds, r.mlups, r.bytes_per_update, r.roofline_bytes, r.bandwidth * 1e-9,
+          r.stream_bandwidth * 1e-9, r.roofline_fraction, r.mlups_mean, r.roofline_fraction_mean,
+          k + 1 < results.size() ? "," : "");
+    }
+    std::printf("]\n");
+  }
+  return 0;
+}
+
+}  // namespace rbcx::app

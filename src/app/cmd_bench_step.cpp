@@ -1,0 +1,84 @@
+// `rbcx bench step`: one coupled step split into its parts, per mesh level and set of terms.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "app/bench_commands.hpp"
+#include "app/commands.hpp"
+#include "bench/step_bench.hpp"
+
+namespace rbcx::app {
+
+namespace {
+
+const char* step_usage =
+    "usage: rbcx bench step [--levels 2,3,4,5] [--seconds S] [--json]\n"
+    "Times one coupled step of a biconcave cell (G = 0.2) for each mesh level on its matching\n"
+    "lattice (mean mesh edge = dx, box 10 R), split into membrane forces, spreading,\n"
+    "interpolation, node update and lattice, for three sets of membrane terms (Skalak; with\n"
+    "bending; with bending, area and volume penalties), next to the bare lattice of the same box\n"
+    "(nothing but the fluid), plus one diagnostics call. \"membr/bare\" is the membrane forces'\n"
+    "time over one bare lattice step.\n";
+
+}  // namespace
+
+int bench_step_cmd(int argc, char** argv) {
+  std::vector<int> levels{2, 3, 4, 5};
+  double seconds = 1.0;
+  bool json = false;
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    auto value = [&]() -> std::string {
+      if (a + 1 >= argc) throw UsageError{"bench", arg + " needs a value"};
+      return argv[++a];
+    };
+    if (arg == "--help" || arg == "-h") {
+      std::fputs(step_usage, stdout);
+      return 0;
+    } else if (arg == "--json") {
+      json = true;
+    } else if (arg == "--levels") {
+      levels = int_list("--levels", value(), 2, 5);
+    } else if (arg == "--seconds") {
+      seconds = seconds_arg(value());
+    } else {
+      throw UsageError{"bench", "unknown option '" + arg + "' for `bench step`"};
+    }
+  }
+  if (!json)
+    std::printf("%5s %6s %5s %-7s %9s %10s %9s %9s %9s %9s %9s %9s %8s %7s\n", "level", "nodes", "box", "terms",
+                "membr ms", "membr/bare", "spread", "interp", "move", "lattice", "step ms", "bare ms", "diag ms", "others");
+  // Short names for the table; the JSON carries the full ones.
+  auto short_name = [](perf::StepTerms t) {
+    return t == perf::StepTerms::skalak ? "S" : t == perf::StepTerms::skalak_bending ? "S+b" : "S+b+A+V";
+  };
+  std::vector<perf::StepBenchResult> rs;
+  for (int l : levels)
+    for (perf::StepTerms terms : {perf::StepTerms::skalak, perf::StepTerms::skalak_bending, perf::StepTerms::all}) {
+      const perf::StepBenchResult r = perf::bench_step(l, terms, seconds);
+      rs.push_back(r);
+      if (!json)
+        std::printf("%5d %6d %4d^3 %-7s %9.3f %9.1f%% %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %8.3f %6.1f%%\n", r.level,
+                    r.nodes, r.n, short_name(terms), r.membrane_ms, 100.0 * r.membrane_share, r.spread_ms,
+                    r.interpolate_ms, r.move_ms, r.lattice_ms, r.step_ms, r.bare_lattice_ms, r.diagnostics_ms,
+                    100.0 * r.non_lattice_fraction);
+      std::fflush(stdout);
+    }
+  if (json) {
+    std::printf("[\n");
+    for (std::size_t k = 0; k < rs.size(); ++k) {
+      const auto& r = rs[k];
+      std::printf("  {\"level\": %d, \"nodes\": %d, \"lattice\": %d, \"bending\": %s, \"terms\": \"%s\", \"steps\": %ld, "
+                  "\"membrane_ms\": %.4f, \"spread_ms\": %.4f, \"interpolate_ms\": %.4f, \"move_ms\": %.4f, "
+                  "\"lattice_ms\": %.4f, \"step_ms\": %.4f, \"bare_lattice_ms\": %.4f, \"diagnostics_ms\": %.4f, "
+                  "\"non_lattice_fraction\": %.4f, \"membrane_share\": %.4f}%s\n",
+                  r.level, r.nodes, r.n, r.bending ? "true" : "false", perf::step_terms_name(r.terms), r.steps,
+                  r.membrane_ms, r.spread_ms, r.interpolate_ms, r.move_ms, r.lattice_ms, r.step_ms, r.bare_lattice_ms,
+                  r.diagnostics_ms, r.non_lattice_fraction, r.membrane_share, k + 1 < rs.size() ? "," : "");
+    }
+    std::printf("]\n");
+  }
+  return 0;
+}
+
+}  // namespace rbcx::app
