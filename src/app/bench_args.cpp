@@ -1,5 +1,6 @@
 #include "app/bench_commands.hpp"
 
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
@@ -35,6 +36,26 @@ double seconds_arg(const std::string& v) {
   if (*end != '\0' || !(s > 0.0) || s > 600.0)
     throw UsageError{"bench", "--seconds takes a number in (0, 600], got '" + v + "'"};
   return s;
+}
+
+bool BenchArgs::next() {
+  if (help_ || ++a_ >= argc_) return false;
+  arg_ = argv_[a_];
+  if (arg_ == "--help" || arg_ == "-h") {
+    std::fputs(usage_, stdout);
+    help_ = true;
+    return false;
+  }
+  return true;
+}
+
+std::string BenchArgs::value() {
+  if (a_ + 1 >= argc_) throw UsageError{"bench", arg_ + " needs a value"};
+  return argv_[++a_];
+}
+
+void BenchArgs::unknown() const {
+  throw UsageError{"bench", "unknown option '" + arg_ + "' for `bench " + name_ + "`"};
 }
 
 }  // namespace rbcx::app

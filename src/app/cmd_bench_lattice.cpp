@@ -26,35 +26,30 @@ int bench_lattice_cmd(int argc, char** argv) {
   std::vector<std::string> precisions{"double", "float"};
   double seconds = 1.0;
   bool json = false, force = true;
-  for (int a = 1; a < argc; ++a) {
-    const std::string arg = argv[a];
-    auto value = [&]() -> std::string {
-      if (a + 1 >= argc) throw UsageError{"bench", arg + " needs a value"};
-      return argv[++a];
-    };
-    if (arg == "--help" || arg == "-h") {
-      std::fputs(lattice_usage, stdout);
-      return 0;
-    } else if (arg == "--json") {
+  BenchArgs args(argc, argv, "lattice", lattice_usage);
+  while (args.next()) {
+    const std::string& arg = args.arg();
+    if (arg == "--json") {
       json = true;
     } else if (arg == "--no-force") {
       force = false;
     } else if (arg == "--sizes") {
-      sizes = int_list("--sizes", value(), 4, 512);
+      sizes = int_list("--sizes", args.value(), 4, 512);
     } else if (arg == "--threads") {
-      threads = int_list("--threads", value(), 1, 256);
+      threads = int_list("--threads", args.value(), 1, 256);
     } else if (arg == "--precision") {
-      precisions = split(value());
+      precisions = split(args.value());
       for (const std::string& p : precisions)
         if (p != "double" && p != "float")
           throw UsageError{"bench", "--precision takes double and/or float, got '" + p + "'"};
       if (precisions.empty()) throw UsageError{"bench", "--precision needs a value"};
     } else if (arg == "--seconds") {
-      seconds = seconds_arg(value());
+      seconds = seconds_arg(args.value());
     } else {
-      throw UsageError{"bench", "unknown option '" + arg + "' for `bench lattice`"};
+      args.unknown();
     }
   }
+  if (args.help()) return 0;
 
   // The triad is measured right before each configuration, so the ratio compares the kernel
   // with what the memory system gives at that moment (this machine is shared and its bandwidth

@@ -116,29 +116,24 @@ int bench_play_cmd(int argc, char** argv) {
   std::vector<std::string> sets;
   double t_end = 0.3, every = 0.1;
   int repeats = 2;
-  for (int a = 1; a < argc; ++a) {
-    const std::string arg = argv[a];
-    auto value = [&]() -> std::string {
-      if (a + 1 >= argc) throw UsageError{"bench", arg + " needs a value"};
-      return argv[++a];
-    };
-    if (arg == "--help" || arg == "-h") {
-      std::fputs(play_usage, stdout);
-      return 0;
-    } else if (arg == "--scene") {
-      scene = value();
+  BenchArgs args(argc, argv, "play", play_usage);
+  while (args.next()) {
+    const std::string& arg = args.arg();
+    if (arg == "--scene") {
+      scene = args.value();
     } else if (arg == "--set") {
-      sets.push_back(value());
+      sets.push_back(args.value());
     } else if (arg == "--t-end") {
-      t_end = seconds_arg(value());
+      t_end = seconds_arg(args.value());
     } else if (arg == "--every") {
-      every = seconds_arg(value());
+      every = seconds_arg(args.value());
     } else if (arg == "--repeats") {
-      repeats = int_list("--repeats", value(), 1, 20).front();
+      repeats = int_list("--repeats", args.value(), 1, 20).front();
     } else {
-      throw UsageError{"bench", "unknown option '" + arg + "' for `bench play`"};
+      args.unknown();
     }
   }
+  if (args.help()) return 0;
   // Alternating runs (bare, rendered, bare, rendered): this machine's speed drifts by several
   // percent from minute to minute, and alternating spreads the drift over both.
   double rate[2] = {0, 0}, lo[2] = {1e300, 1e300}, hi[2] = {0, 0};

@@ -24,25 +24,20 @@ int bench_render_cmd(int argc, char** argv) {
   std::vector<std::string> sizes{"1280x720", "1920x1080"};
   double seconds = 1.0;
   bool json = false;
-  for (int a = 1; a < argc; ++a) {
-    const std::string arg = argv[a];
-    auto value = [&]() -> std::string {
-      if (a + 1 >= argc) throw UsageError{"bench", arg + " needs a value"};
-      return argv[++a];
-    };
-    if (arg == "--help" || arg == "-h") {
-      std::fputs(render_usage, stdout);
-      return 0;
-    } else if (arg == "--json") {
+  BenchArgs args(argc, argv, "render", render_usage);
+  while (args.next()) {
+    const std::string& arg = args.arg();
+    if (arg == "--json") {
       json = true;
     } else if (arg == "--sizes") {
-      sizes = split(value());
+      sizes = split(args.value());
     } else if (arg == "--seconds") {
-      seconds = seconds_arg(value());
+      seconds = seconds_arg(args.value());
     } else {
-      throw UsageError{"bench", "unknown option '" + arg + "' for `bench render`"};
+      args.unknown();
     }
   }
+  if (args.help()) return 0;
   std::vector<perf::RenderBenchResult> rs;
   for (const std::string& s : sizes) {
     int w = 0, h = 0;

@@ -26,25 +26,20 @@ int bench_step_cmd(int argc, char** argv) {
   std::vector<int> levels{2, 3, 4, 5};
   double seconds = 1.0;
   bool json = false;
-  for (int a = 1; a < argc; ++a) {
-    const std::string arg = argv[a];
-    auto value = [&]() -> std::string {
-      if (a + 1 >= argc) throw UsageError{"bench", arg + " needs a value"};
-      return argv[++a];
-    };
-    if (arg == "--help" || arg == "-h") {
-      std::fputs(step_usage, stdout);
-      return 0;
-    } else if (arg == "--json") {
+  BenchArgs args(argc, argv, "step", step_usage);
+  while (args.next()) {
+    const std::string& arg = args.arg();
+    if (arg == "--json") {
       json = true;
     } else if (arg == "--levels") {
-      levels = int_list("--levels", value(), 2, 5);
+      levels = int_list("--levels", args.value(), 2, 5);
     } else if (arg == "--seconds") {
-      seconds = seconds_arg(value());
+      seconds = seconds_arg(args.value());
     } else {
-      throw UsageError{"bench", "unknown option '" + arg + "' for `bench step`"};
+      args.unknown();
     }
   }
+  if (args.help()) return 0;
   if (!json)
     std::printf("%5s %6s %5s %-7s %9s %10s %9s %9s %9s %9s %9s %9s %8s %7s\n", "level", "nodes", "box", "terms",
                 "membr ms", "membr/bare", "spread", "interp", "move", "lattice", "step ms", "bare ms", "diag ms", "others");
