@@ -67,7 +67,7 @@ int bench_step_cmd(int argc, char** argv) {
                   "\"membrane_ms\": %.4f, \"spread_ms\": %.4f, \"interpolate_ms\": %.4f, \"move_ms\": %.4f, "
                   "\"lattice_ms\": %.4f, \"step_ms\": %.4f, \"bare_lattice_ms\": %.4f, \"diagnostics_ms\": %.4f, "
                   "\"non_lattice_fraction\": %.4f, \"membrane_share\": %.4f}%s\n",
-                  r.level, r.nodes, r.n, r.bending ? "true" : "false", perf::step_terms_name(r.terms), r.steps,
+                  r.level, r.nodes, r.n, r.bending() ? "true" : "false", perf::step_terms_name(r.terms), r.steps,
                   r.membrane_ms, r.spread_ms, r.interpolate_ms, r.move_ms, r.lattice_ms, r.step_ms, r.bare_lattice_ms,
                   r.diagnostics_ms, r.non_lattice_fraction, r.membrane_share, k + 1 < rs.size() ? "," : "");
     }

@@ -57,7 +57,6 @@ StepBenchResult bench_step(int level, StepTerms terms, double seconds) {
   r.nodes = run.cell().mesh.size();
   r.n = run.units().n;
   r.terms = terms;
-  r.bending = bending;
   r.steps = steps;
   const double k = 1e3 / static_cast<double>(steps);
   r.membrane_ms = (t.membrane - before.membrane) * k;

@@ -14,7 +14,7 @@ const char* step_terms_name(StepTerms t);  // "skalak", "skalak+bending", "skala
 struct StepBenchResult {
   int level = 0, nodes = 0, n = 0;  // mesh level, membrane nodes, lattice cells per edge
   StepTerms terms = StepTerms::skalak;
-  bool bending = false;
+  bool bending() const { return terms != StepTerms::skalak; }
   long steps = 0;
   double membrane_ms = 0, spread_ms = 0, interpolate_ms = 0, move_ms = 0, lattice_ms = 0;
   double diagnostics_ms = 0;  // one call of Simulation::diagnostics (per output, not per step)

@@ -35,7 +35,6 @@ Bending::Bending(const Mesh& ref, double kappa, BendingReference mode)
     const double theta0 = mode == BendingReference::shape
                               ? dihedral_angle(ref.nodes.col(a), ref.nodes.col(b), ref.nodes.col(c), ref.nodes.col(d))
                               : 0.0;
-    hinges_.push_back({{a, b, c, d}});
     corners_.push_back({{node_offset(a), node_offset(b), node_offset(c), node_offset(d)}});
     cos0_.push_back(std::cos(theta0));
     sin0_.push_back(std::sin(theta0));
@@ -88,7 +87,7 @@ template <class V>
 }  // namespace
 
 double Bending::accumulate(const Lanes* X, Lanes* F) const {
-  const int nh = static_cast<int>(hinges_.size());
+  const int nh = static_cast<int>(corners_.size());
   const bool forces = F != nullptr;
   // Blocks of four hinges in vector lanes, then the rest one by one: the same arithmetic. The
   // corner forces go straight into f, hinge by hinge: the order of the sums is fixed, and the
@@ -124,11 +123,7 @@ double Bending::accumulate(const Lanes* X, Lanes* F) const {
 double Bending::add_forces(const NodeQuads& x, NodeQuads& f) const { return accumulate(x.data(), f.data()); }
 
 double Bending::add_forces(const Points& x, Points& f) const {
-  to_quads(x, xq_);
-  fq_.assign(xq_.size(), Lanes{});
-  const double e = accumulate(xq_.data(), fq_.data());
-  add_quads(fq_, f);
-  return e;
+  return add_through_quads(x, f, xq_, fq_, [this](const NodeQuads& xq, NodeQuads& fq) { return add_forces(xq, fq); });
 }
 
 double Bending::energy(const Points& x) const {
@@ -139,8 +134,8 @@ double Bending::energy(const Points& x) const {
 std::vector<double> Bending::mean_curvature(const Points& x) const {
   const Eigen::Index n = x.cols();
   std::vector<double> H(static_cast<std::size_t>(n), 0.0), A(static_cast<std::size_t>(n), 0.0);
-  for (const Hinge& h : hinges_) {
-    const auto [a, b, c, d] = h.v;
+  for (const HingeCorners& h : corners_) {
+    const int a = node_of(h.v[0]), b = node_of(h.v[1]), c = node_of(h.v[2]), d = node_of(h.v[3]);
     const double w = dihedral_angle(x.col(a), x.col(b), x.col(c), x.col(d)) * (x.col(b) - x.col(a)).norm();
     H[a] += 0.25 * w;
     H[b] += 0.25 * w;

@@ -41,16 +41,13 @@ class Bending {
 
  private:
   // Per hinge: edge (a, b), wings c, d: triangle (a, b, c) and triangle (b, a, d), both
-  // counter-clockwise; cos and sin of the reference angle theta0 (in arrays, four at a load).
-  struct Hinge {
-    int v[4];  // a, b, c, d
-  };
+  // counter-clockwise, as offsets into NodeQuads; cos and sin of the reference angle theta0
+  // (in arrays, four at a load).
   struct HingeCorners {
-    NodeOffset v[4];  // a, b, c, d as offsets into NodeQuads
+    NodeOffset v[4];  // a, b, c, d
   };
   double accumulate(const Lanes* x, Lanes* f) const;
 
-  std::vector<Hinge> hinges_;
   std::vector<HingeCorners> corners_;
   std::vector<double> cos0_, sin0_;
   mutable NodeQuads xq_, fq_;  // add_forces(Points) and energy() convert through these

@@ -35,6 +35,18 @@ using NodeQuads = std::vector<Lanes>;
 void to_quads(const Points& x, NodeQuads& q);    // q = x, sized to fit
 void add_quads(const NodeQuads& q, Points& f);   // f += q
 
+// The Points face of a term that works on quads: add(xq, fq) on x as quads and zero forces,
+// whose result is then added to f; returns what add returns. xq and fq are the caller's
+// scratch (no allocation after the first call).
+template <class Add>
+auto add_through_quads(const Points& x, Points& f, NodeQuads& xq, NodeQuads& fq, Add&& add) {
+  to_quads(x, xq);
+  fq.assign(xq.size(), Lanes{});
+  const auto result = add(xq, fq);
+  add_quads(fq, f);
+  return result;
+}
+
 using LaneIndex = long long __attribute__((vector_size(32)));
 
 // A node's place in a NodeQuads as a byte offset: the element loops keep their corners so, as
@@ -42,6 +54,7 @@ using LaneIndex = long long __attribute__((vector_size(32)));
 // x86 addressing scales by 8 at most), a tenth of the loops' instructions.
 using NodeOffset = std::uint32_t;
 inline NodeOffset node_offset(int node) { return static_cast<NodeOffset>(node) * sizeof(Lanes); }
+inline int node_of(NodeOffset o) { return static_cast<int>(o / sizeof(Lanes)); }
 [[gnu::always_inline]] inline const Lanes& at(const Lanes* q, NodeOffset o) {
   return *reinterpret_cast<const Lanes*>(reinterpret_cast<const char*>(q) + o);
 }

@@ -14,19 +14,18 @@ Membrane::Membrane(const Mesh& ref, const MembraneParams& p) {
 
 EnergyBudget Membrane::forces(const Points& x, Points& f) const {
   // Both passes on the nodes as quads (lanes.hpp): converted once here, not once per term.
-  to_quads(x, xq_);
-  fq_.assign(xq_.size(), Lanes{});
-  EnergyBudget e;
-  if (triangles_) {
-    const TriangleEnergies t = triangles_->add_forces(xq_, fq_);
-    e.elastic = t.elastic;
-    e.area = t.area;
-    e.volume = t.volume;
-  }
-  if (bending_) e.bending = bending_->add_forces(xq_, fq_);
   f.setZero(3, x.cols());
-  add_quads(fq_, f);
-  return e;
+  return add_through_quads(x, f, xq_, fq_, [this](const NodeQuads& xq, NodeQuads& fq) {
+    EnergyBudget e;
+    if (triangles_) {
+      const TriangleEnergies t = triangles_->add_forces(xq, fq);
+      e.elastic = t.elastic;
+      e.area = t.area;
+      e.volume = t.volume;
+    }
+    if (bending_) e.bending = bending_->add_forces(xq, fq);
+    return e;
+  });
 }
 
 EnergyBudget Membrane::energy(const Points& x) const {

@@ -31,11 +31,7 @@ TriangleEnergies TriangleTerms::add_forces(const NodeQuads& x, NodeQuads& f) con
 }
 
 TriangleEnergies TriangleTerms::add_forces(const Points& x, Points& f) const {
-  to_quads(x, xq_);
-  fq_.assign(xq_.size(), Lanes{});
-  const TriangleEnergies e = add_forces(xq_, fq_);
-  add_quads(fq_, f);
-  return e;
+  return add_through_quads(x, f, xq_, fq_, [this](const NodeQuads& xq, NodeQuads& fq) { return add_forces(xq, fq); });
 }
 
 namespace {
