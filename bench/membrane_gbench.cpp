@@ -53,7 +53,7 @@ void BM_Skalak(benchmark::State& st) { term(st, MembraneParams{Skalak{1.0, 10.0}
 void BM_NeoHookean(benchmark::State& st) { term(st, MembraneParams{NeoHookean{1.0}}); }
 void BM_Bending(benchmark::State& st) {
   MembraneParams p = nothing();
-  p.kappa = 0.01;
+  p.bending.kappa = 0.01;
   term(st, p);
 }
 void BM_AreaGlobalAndLocal(benchmark::State& st) {
@@ -68,7 +68,7 @@ void BM_Volume(benchmark::State& st) {
 }
 void BM_AllTerms(benchmark::State& st) {
   MembraneParams p{Skalak{1.0, 10.0}};
-  p.kappa = 0.01;
+  p.bending.kappa = 0.01;
   p.k_area = p.k_local_area = p.k_volume = 1.0;
   term(st, p);
 }

@@ -30,6 +30,8 @@ add_library(rbcx_membrane STATIC
   membrane/shapes.cpp
   membrane/elastic.cpp
   membrane/bending.cpp
+  membrane/dihedral.cpp
+  membrane/helfrich.cpp
   membrane/penalties.cpp
   membrane/lanes.cpp
   membrane/triangle_terms.cpp

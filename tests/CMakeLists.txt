@@ -30,6 +30,7 @@ rbcx_test(test_membrane_fast fast
   membrane/test_mesh.cpp
   membrane/test_elastic.cpp
   membrane/test_bending.cpp
+  membrane/test_bending_modes.cpp
   membrane/test_penalties.cpp)
 
 set(RBCX_TEST_LIBS rbcx_sim)

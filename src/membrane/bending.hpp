@@ -1,18 +1,13 @@
 #pragma once
-// Bending by dihedral angles (Kantor & Nelson 1987 form, as in Mirheo's "Kantor" kernel):
-//   E = kb sum_edges [ 1 - cos(theta - theta0) ],   theta = angle between the normals of the two
-// triangles at an edge (positive where the surface is convex), theta0 = 0 (no spontaneous
-// curvature) or the reference shape's own angle.
-//
-// Calibration: kb = 2 sqrt(3) kappa, so that kappa is the Helfrich modulus (energy
-// kappa/2 int (2H)^2) for the forces on these icosphere meshes. The reference notes (section 6.2)
-// offer two calibrations a factor 3 apart: the flat / cylinder one, kb = 2 kappa / sqrt(3), and
-// the sphere-energy one, kb = 2 sqrt(3) kappa (about 3.35 kappa on icospheres). The notes' own
-// arbiter, the bending capsule of their section 1.4 (neo-Hookean, Ca = 0.05,
-// kappa / (Es a^2) = 0.0375; published steady D 0.133-0.164, linear theory 0.140), decides it:
-// measured steady D = 0.202 with the cylinder calibration and 0.141 with the sphere one
-// (tests/sim/test_capsule_bending.cpp). With it the sphere's bending energy is 8 pi kappa
-// within 4% at levels 3-5.
+// Bending resistance of the membrane: two discrete models behind one interface, picked by the
+// scene key cell.bending_model. Both take the Helfrich modulus kappa and spontaneous curvature
+// c0 of the continuum energy (Helfrich 1973)
+//   E = kappa/2 int (2H - c0)^2 dA,   H = (c1 + c2)/2, positive where the surface is convex
+// (a sphere of radius a has H = 1/a), so that one kappa means the same in both.
+//   helfrich: that energy on Juelicher's discrete mean curvature (helfrich.hpp);
+//   dihedral: Kantor & Nelson's dihedral-angle energy, calibrated to it (dihedral.hpp).
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "membrane/lanes.hpp"
@@ -20,42 +15,54 @@
 
 namespace rbcx::membrane {
 
-enum class BendingReference {
-  flat,   // theta0 = 0: zero spontaneous curvature
-  shape,  // theta0 = the reference shape's angles: the stress-free shape has no bending energy
+enum class BendingModel { helfrich, dihedral };
+
+// The one list of models: enum, scene name, what it is (for errors, the panel and the README).
+struct BendingModelInfo {
+  BendingModel model;
+  const char* name;
+  const char* what;
+};
+inline constexpr BendingModelInfo bending_models[] = {
+    {BendingModel::helfrich, "helfrich", "Helfrich energy on Juelicher's edge mean curvature"},
+    {BendingModel::dihedral, "dihedral", "Kantor-Nelson dihedral angles, kb = 2 kappa / sqrt(3)"},
+};
+// Throws std::invalid_argument naming the allowed names.
+BendingModel parse_bending_model(const std::string& name);
+const char* name(BendingModel m);
+
+struct BendingParams {
+  BendingModel model = BendingModel::helfrich;
+  double kappa = 0.0;  // Helfrich modulus, energy
+  double c0 = 0.0;     // spontaneous curvature, 1 / length (same convention as H: 2/a for a sphere)
 };
 
 class Bending {
  public:
-  Bending(const Mesh& reference, double kappa, BendingReference ref);
+  virtual ~Bending() = default;
+  // Adds forces (-grad E) to f, returns the energy. Not for concurrent calls on one object.
+  virtual double add_forces(const NodeQuads& x, NodeQuads& f) const = 0;
+  double add_forces(const Points& x, Points& f) const;  // the same on Points
+  virtual double energy(const Points& x) const = 0;
+  // The model's own discrete mean curvature at each node (positive where convex).
+  virtual std::vector<double> mean_curvature(const Points& x) const = 0;
 
-  // Adds forces, returns energy; not for concurrent calls on one object.
-  double add_forces(const Points& x, Points& f) const;
-  double add_forces(const NodeQuads& x, NodeQuads& f) const;  // the same on quads (Membrane::forces)
-  double energy(const Points& x) const;
-  // Discrete mean curvature H_i = (1 / 4 A_i) sum over edges at i of theta_e |e| (Steiner's
-  // formula shared between the edge's two ends; A_i = one third of the adjacent triangle areas).
-  // Positive where convex; uses the same dihedral angles as the energy.
-  std::vector<double> mean_curvature(const Points& x) const;
-  double kb() const { return kb_; }
-
- private:
-  // Per hinge: edge (a, b), wings c, d: triangle (a, b, c) and triangle (b, a, d), both
-  // counter-clockwise, as offsets into NodeQuads; cos and sin of the reference angle theta0
-  // (in arrays, four at a load).
-  struct HingeCorners {
-    NodeOffset v[4];  // a, b, c, d
-  };
-  double accumulate(const Lanes* x, Lanes* f) const;
-
-  std::vector<HingeCorners> corners_;
-  std::vector<double> cos0_, sin0_;
-  mutable NodeQuads xq_, fq_;  // add_forces(Points) and energy() convert through these
-  std::vector<Triangle> tri_;
-  double kb_;
+ protected:
+  mutable NodeQuads xq_, fq_;  // the Points faces convert through these
 };
 
-// Signed dihedral angle at edge (a, b) between triangles (a, b, c) and (b, a, d).
+// Throws std::invalid_argument for kappa < 0, a non-finite c0 or an open mesh.
+std::unique_ptr<Bending> make_bending(const Mesh& reference, const BendingParams& p);
+
+// An edge with its two wings: triangles (a, b, c) and (b, a, d), both counter-clockwise. One per
+// undirected edge of a closed, consistently oriented mesh (else std::invalid_argument).
+struct Hinge {
+  int a, b, c, d;
+};
+std::vector<Hinge> hinges(const Mesh& m);
+
+// Signed dihedral angle at edge (a, b) between triangles (a, b, c) and (b, a, d): the angle
+// between their normals, positive where the surface is convex.
 double dihedral_angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
                       const Eigen::Vector3d& d);
 

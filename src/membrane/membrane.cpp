@@ -4,7 +4,7 @@ namespace rbcx::membrane {
 
 Membrane::Membrane(const Mesh& ref, const MembraneParams& p) {
   if (p.elastic) elastic_.emplace(ref, p.law);
-  if (p.kappa > 0.0) bending_.emplace(ref, p.kappa, p.bending_reference);
+  if (p.bending.kappa > 0.0) bending_ = make_bending(ref, p.bending);
   if (p.k_area > 0.0 || p.k_local_area > 0.0) area_.emplace(ref, p.k_area, p.k_local_area);
   if (p.k_volume > 0.0) volume_.emplace(ref, p.k_volume);
   if (elastic_ || area_ || volume_)

@@ -1,6 +1,7 @@
 #pragma once
 // The membrane's mechanics, assembled once from its parameters: a term whose modulus is zero is
 // not built and costs nothing per step (the project's "absent effect is an absent step").
+#include <memory>
 #include <optional>
 
 #include "membrane/bending.hpp"
@@ -11,10 +12,11 @@
 namespace rbcx::membrane {
 
 struct MembraneParams {
+  MembraneParams() = default;
+  explicit MembraneParams(ElasticLaw l) : law(l) {}
   ElasticLaw law = Skalak{1.0, 1.0};
   bool elastic = true;  // false: no in-plane elastic term (the effect "elasticity" off)
-  double kappa = 0.0;  // Helfrich bending modulus (energy); 0 = no bending term
-  BendingReference bending_reference = BendingReference::shape;
+  BendingParams bending;  // kappa = 0: no bending term
   double k_area = 0.0;        // global area penalty (energy / area); 0 = off
   double k_local_area = 0.0;  // per-triangle area penalty (energy / area); 0 = off
   double k_volume = 0.0;      // volume penalty (energy / volume); 0 = off
@@ -37,13 +39,13 @@ class Membrane {
   EnergyBudget energy(const Points& x) const;
 
   const Elasticity* elasticity() const { return elastic_ ? &*elastic_ : nullptr; }
-  const Bending* bending() const { return bending_ ? &*bending_ : nullptr; }
+  const Bending* bending() const { return bending_.get(); }
   bool has_area_penalty() const { return area_.has_value(); }
   bool has_volume_penalty() const { return volume_.has_value(); }
 
  private:
   std::optional<Elasticity> elastic_;
-  std::optional<Bending> bending_;
+  std::unique_ptr<Bending> bending_;
   std::optional<AreaPenalty> area_;
   std::optional<VolumePenalty> volume_;
   std::optional<TriangleTerms> triangles_;  // the three above in one pass, for forces()

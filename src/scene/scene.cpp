@@ -55,7 +55,7 @@ std::string choice(const Scene& s, const toml::node& n, const std::string& key, 
 
 // The keys of every section, in the order they are documented.
 const std::map<std::string, std::vector<std::string>> known = {
-    {"cell", {"shape", "aspect", "law", "C", "bending", "area_modulus", "volume_modulus", "mesh_level", "theta0_deg", "y0"}},
+    {"cell", {"shape", "aspect", "law", "C", "bending", "bending_model", "spontaneous_curvature", "area_modulus", "volume_modulus", "mesh_level", "theta0_deg", "y0"}},
     {"flow", {"G", "Re"}},
     {"domain", {"box", "resolution", "kernel", "collision", "tau", "precision"}},
     {"run", {"t_end", "output_every", "snapshot_every"}},
@@ -132,6 +132,16 @@ Scene parse(const std::string& text, const std::string& source, const std::vecto
   if (auto n = get("cell", "bending")) {
     s.bending = number(s, *n, "cell.bending");
     if (!(s.bending >= 0.0)) fail(s, *n, "cell.bending", "must be >= 0 (kappa / (Es R^2)), got " + std::to_string(s.bending));
+  }
+  if (auto n = get("cell", "bending_model")) {
+    std::vector<std::string> names;
+    for (const auto& m : membrane::bending_models) names.emplace_back(m.name);
+    s.bending_model = choice(s, *n, "cell.bending_model", names);
+  }
+  if (auto n = get("cell", "spontaneous_curvature")) {
+    s.spontaneous_curvature = number(s, *n, "cell.spontaneous_curvature");
+    if (!std::isfinite(s.spontaneous_curvature))
+      fail(s, *n, "cell.spontaneous_curvature", "must be a finite number (c0 R; 2 for a sphere's own curvature)");
   }
   if (auto n = get("cell", "area_modulus")) {
     s.area_modulus = number(s, *n, "cell.area_modulus");
@@ -273,6 +283,8 @@ std::string to_toml(const Scene& s) {
                            {"law", s.law},
                            {"C", s.C},
                            {"bending", s.bending},
+                           {"bending_model", s.bending_model},
+                           {"spontaneous_curvature", s.spontaneous_curvature},
                            {"area_modulus", s.area_modulus},
                            {"volume_modulus", s.volume_modulus},
                            {"mesh_level", s.mesh_level},
@@ -298,6 +310,8 @@ sim::RunSetup run_setup(const Scene& s) {
   r.flow.G = s.G;
   r.flow.Re = s.Re;
   r.flow.bending = sim::has(s.effects, sim::Effect::bending) ? s.bending : 0.0;
+  r.flow.spontaneous_curvature = s.spontaneous_curvature;
+  r.bending_model = membrane::parse_bending_model(s.bending_model);
   r.flow.radius = s.resolution;
   r.flow.box = s.box;
   r.flow.tau = s.tau;

@@ -3,7 +3,8 @@
 // Parsed once, validated, then immutable. Every key has a default; unknown keys are errors.
 //
 //   [cell]    shape = "biconcave" | "sphere" | "spheroid", aspect, law = "skalak" | "neo-hookean",
-//             C, bending (kappa / (Es R^2)), area_modulus (kS / Es, global area penalty),
+//             C, bending (kappa / (Es R^2)), bending_model = "helfrich" | "dihedral",
+//             spontaneous_curvature (c0 R, energy kappa/2 int (2H - c0)^2), area_modulus (kS / Es, global area penalty),
 //             volume_modulus (kV R / Es, global volume penalty), mesh_level, theta0_deg,
 //             y0 (start off the centre plane towards the top wall, in R)
 //   [flow]    G, Re (a number or "auto")
@@ -28,6 +29,8 @@ struct Scene {
   std::string law = "skalak";
   double C = 10.0;  // the seed does not state C; 10 keeps RBC area changes to a few percent
   double bending = 0.0;
+  std::string bending_model = "helfrich";  // membrane/bending.hpp
+  double spontaneous_curvature = 0.0;      // c0 R (a sphere's own: 2)
   // Global penalties (reference notes 6.3), off by default as in the seed: E = kS dA^2 / (2 A0)
   // with kS = area_modulus Es, and E = kV dV^2 / (2 V0) with kV = volume_modulus Es / R.
   double area_modulus = 0.0;

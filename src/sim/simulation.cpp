@@ -24,7 +24,7 @@ membrane::MembraneParams membrane_params(const RunSetup& s, const LatticeUnits& 
   membrane::MembraneParams p;
   p.law = membrane::make_law(s.law, u.Es, s.C);
   p.elastic = s.elastic;
-  p.kappa = u.kappa;
+  p.bending = {s.bending_model, u.kappa, u.c0};
   // Penalties scale with Es like the elastic law, so they keep their meaning when G changes.
   p.k_area = s.area_modulus * u.Es;
   p.k_volume = s.volume_modulus * u.Es / s.flow.radius;

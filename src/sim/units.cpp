@@ -34,6 +34,7 @@ LatticeUnits derive(const Dimensionless& d) {
   u.wall_mach = u.wall_speed * std::sqrt(3.0);
   u.Es = u.mu * u.gammadot * d.radius / d.G;
   u.kappa = d.bending * u.Es * d.radius * d.radius;
+  u.c0 = d.spontaneous_curvature / d.radius;
   u.steps_per_tstar = 1.0 / u.gammadot;
   u.membrane_stability = u.Es / u.mu * area_stiffness(d.breathing_modulus, d.radius);
   return u;

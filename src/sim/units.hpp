@@ -2,7 +2,7 @@
 // The one place where the dimensionless inputs of a run (the seed's G and Re, the cell radius in
 // lattice spacings, the box in radii) become lattice units. Lattice units: dx = dt = 1, rho = 1.
 //   nu = (tau - 1/2)/3,  mu = rho nu,  Re = rho gammadot R^2 / mu  ->  gammadot = Re nu / R^2,
-//   G = mu gammadot R / Es  ->  Es = mu gammadot R / G,  kappa = bending * Es R^2,
+//   G = mu gammadot R / Es  ->  Es = mu gammadot R / G,  kappa = bending * Es R^2,  c0 = (c0 R) / R,
 //   wall speed = gammadot * n / 2 (walls n apart),  steps per unit t* = 1 / gammadot.
 #include <string>
 
@@ -12,6 +12,7 @@ struct Dimensionless {
   double G = 0.2;          // mu gammadot R / Es (seed section 3)
   double Re = 0.1;         // rho gammadot R^2 / mu
   double bending = 0.0;    // kappa / (Es R^2)
+  double spontaneous_curvature = 0.0;  // c0 R
   // The global penalties' stiffness of the cell's breathing mode, as an area modulus kS / Es:
   // area_modulus + 0.75 volume_modulus (a normal shift d of a sphere's surface gives the
   // pressure 4 kS d / R^2 through the area, 3 kV d / R through the volume; kV = vm Es / R).
@@ -28,6 +29,7 @@ struct LatticeUnits {
   double wall_speed = 0;      // each wall, along +-x
   double wall_mach = 0;       // wall_speed / cs
   double Es = 0, kappa = 0;   // membrane moduli (energy/area, energy)
+  double c0 = 0;              // spontaneous curvature, 1 / lattice spacing
   double steps_per_tstar = 0; // 1 / gammadot
   // Explicit membrane coupling: a node pulled by the stiffest elastic mode relaxes on a time
   // ~ mu dx / Es; Es dt / (mu dx) = Re nu / (G R) is its inverse in steps and must stay below ~1.

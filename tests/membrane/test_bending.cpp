@@ -1,4 +1,6 @@
-// Dihedral bending: forces = -grad E, zero in its reference, curvature of the Evans-Fung dimple.
+// Both bending models through the one interface: forces = -grad E, no net force or torque,
+// rigid-motion invariance, the discrete mean curvature of a sphere and of the Evans-Fung dimple.
+// Their agreement with Helfrich's continuum energy is in test_bending_modes.cpp.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -18,6 +20,13 @@ Cell rbc(int level, double theta0 = 30.0) {
   s.theta0_deg = theta0;
   return make_cell(s);
 }
+
+class EachModel : public ::testing::TestWithParam<BendingModel> {
+ protected:
+  std::unique_ptr<Bending> make(const Mesh& m, double kappa, double c0 = 0.0) const {
+    return make_bending(m, {GetParam(), kappa, c0});
+  }
+};
 }  // namespace
 
 TEST(Bending, DihedralAngleIsPositiveWhereConvex) {
@@ -28,43 +37,48 @@ TEST(Bending, DihedralAngleIsPositiveWhereConvex) {
   EXPECT_NEAR(dihedral_angle({0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, -1, h}), -std::atan2(h, 1.0), 1e-14);
 }
 
-TEST(Bending, ForcesAreMinusTheEnergyGradient) {
-  const Cell c = rbc(3);
-  const Points x = perturbed(c.mesh.nodes, 0.02);
-  for (BendingReference r : {BendingReference::flat, BendingReference::shape}) {
-    const Bending b(c.mesh, 0.05, r);
-    Points f = Points::Zero(3, c.mesh.size());
-    b.add_forces(x, f);
-    const Points g = fd_forces(x, [&](const Points& y) { return b.energy(y); }, 1e-6);
-    EXPECT_LT(relative_error(f, g), 1e-5);
+TEST(Bending, ModelNamesRoundTripAndUnknownNamesSayWhatIsAllowed) {
+  for (const BendingModelInfo& m : bending_models) EXPECT_EQ(parse_bending_model(m.name), m.model);
+  try {
+    parse_bending_model("kantor");
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("\"helfrich\", \"dihedral\""), std::string::npos) << e.what();
   }
 }
 
-TEST(Bending, ZeroInTheReferenceShapeNoNetForceOrTorqueRigidInvariance) {
+TEST_P(EachModel, ForcesAreMinusTheEnergyGradient) {
   const Cell c = rbc(3);
-  const Bending shape(c.mesh, 0.05, BendingReference::shape);
-  Points f = Points::Zero(3, c.mesh.size());
-  // Zero up to the roundoff of 1 - cos(theta - theta0) summed over 1920 hinges.
-  EXPECT_NEAR(shape.add_forces(c.mesh.nodes, f), 0.0, 1e-13);
-  EXPECT_LT(f.cwiseAbs().maxCoeff(), 1e-14);
+  const Points x = perturbed(c.mesh.nodes, 0.02);
+  for (double c0 : {0.0, -1.5}) {
+    const auto b = make(c.mesh, 0.05, c0);
+    Points f = Points::Zero(3, c.mesh.size());
+    const double E = b->add_forces(x, f);
+    EXPECT_NEAR(E, b->energy(x), 1e-14 * std::abs(E));
+    const Points g = fd_forces(x, [&](const Points& y) { return b->energy(y); }, 1e-6);
+    EXPECT_LT(relative_error(f, g), 1e-5) << "c0 = " << c0;
+  }
+}
 
+TEST_P(EachModel, NoNetForceOrTorqueAndRigidInvariance) {
+  const Cell c = rbc(3);
+  const auto b = make(c.mesh, 0.05, 0.7);
   const Points x = perturbed(c.mesh.nodes, 0.05, 3);
-  f.setZero();
-  const double E = shape.add_forces(x, f);
+  Points f = Points::Zero(3, c.mesh.size());
+  const double E = b->add_forces(x, f);
   EXPECT_LT(f.rowwise().sum().norm(), 1e-12 * f.norm());
   Eigen::Vector3d torque = Eigen::Vector3d::Zero();
   for (int i = 0; i < c.mesh.size(); ++i) torque += Eigen::Vector3d(x.col(i)).cross(Eigen::Vector3d(f.col(i)));
   EXPECT_LT(torque.norm(), 1e-12 * f.norm());
   const Eigen::Matrix3d R = Eigen::AngleAxisd(1.1, Eigen::Vector3d(-1, 0.5, 2).normalized()).toRotationMatrix();
-  EXPECT_NEAR(shape.energy((R * x).colwise() + Eigen::Vector3d(1, 2, 3)), E, 1e-12 * E);
+  EXPECT_NEAR(b->energy((R * x).colwise() + Eigen::Vector3d(1, 2, 3)), E, 1e-12 * E);
 }
 
-TEST(Bending, MeanCurvatureAtTheDimpleCentre) {
+TEST_P(EachModel, MeanCurvatureAtTheDimpleCentre) {
   // Evans-Fung with R0 = 1: H = -(C2 - C0/2) = -1.899 at the dimple centre (reference notes 2).
   const Mesh s = icosphere(4);
   Mesh rbc_mesh{evans_fung(s.nodes, 1.0), s.triangles};
-  const Bending b(rbc_mesh, 1.0, BendingReference::flat);
-  const std::vector<double> H = b.mean_curvature(rbc_mesh.nodes);
+  const std::vector<double> H = make(rbc_mesh, 1.0)->mean_curvature(rbc_mesh.nodes);
   const int top = nearest_node(s.nodes, Eigen::Vector3d(0, 1, 0));
   const int bottom = nearest_node(s.nodes, Eigen::Vector3d(0, -1, 0));
   EXPECT_NEAR(H[top] / -1.899, 1.0, 0.05);
@@ -73,10 +87,10 @@ TEST(Bending, MeanCurvatureAtTheDimpleCentre) {
   EXPECT_GT(H[nearest_node(s.nodes, Eigen::Vector3d(1, 0, 0))], 0.0);
 }
 
-TEST(Bending, MeanCurvatureOfASphereIsOneOverR) {
+TEST_P(EachModel, MeanCurvatureOfASphereIsOneOverR) {
   const Mesh s = icosphere(4);
   const Points x = 2.0 * s.nodes;
-  const std::vector<double> H = Bending({x, s.triangles}, 1.0, BendingReference::flat).mean_curvature(x);
+  const std::vector<double> H = make({x, s.triangles}, 1.0)->mean_curvature(x);
   std::vector<int> valence(H.size(), 0);
   for (const Triangle& t : s.triangles)
     for (int k : t) ++valence[k];
@@ -91,18 +105,7 @@ TEST(Bending, MeanCurvatureOfASphereIsOneOverR) {
   EXPECT_NEAR(mean, 0.5, 0.5 * 0.002);
 }
 
-TEST(Bending, SphereEnergyConvergesWithLevel) {
-  double E[6];
-  for (int l = 1; l <= 5; ++l) {
-    const Mesh s = icosphere(l);
-    E[l] = Bending(s, 1.0, BendingReference::flat).energy(s.nodes);
-  }
-  // Past the coarse levels the increments shrink (measured 25.9, 26.0, 26.0, 26.05 for levels 2-5).
-  for (int l = 3; l <= 4; ++l) EXPECT_LT(std::abs(E[l + 1] - E[l]), std::abs(E[l] - E[l - 1])) << l;
-  EXPECT_LT(std::abs(E[5] - E[4]) / E[5], 0.002);
-  // With kb = 2 sqrt(3) kappa the sphere's energy is Helfrich's 8 pi kappa (the reference notes,
-  // section 6.2, find the best coefficient 3.35 kappa on icospheres: 2 sqrt(3) / 3.35 = 1.034).
-  EXPECT_NEAR(E[5] / (8.0 * M_PI), 2.0 * std::sqrt(3.0) / 3.35, 0.01);
-}
+TEST_P(EachModel, RefusesNegativeModulus) { EXPECT_THROW(make(icosphere(1), -1.0), std::invalid_argument); }
 
-TEST(Bending, RefusesNegativeModulus) { EXPECT_THROW(Bending(icosphere(1), -1.0, BendingReference::flat), std::invalid_argument); }
+INSTANTIATE_TEST_SUITE_P(Model, EachModel, ::testing::Values(BendingModel::helfrich, BendingModel::dihedral),
+                         [](const auto& p) { return std::string(name(p.param)); });

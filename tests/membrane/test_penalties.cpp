@@ -24,7 +24,7 @@ Cell rbc() {
 Points per_term_forces(const Mesh& ref, const MembraneParams& p, const Points& x, EnergyBudget& e) {
   Points f = Points::Zero(3, x.cols());
   if (p.elastic) e.elastic = Elasticity(ref, p.law).add_forces(x, f);
-  if (p.kappa > 0) e.bending = Bending(ref, p.kappa, p.bending_reference).add_forces(x, f);
+  if (p.bending.kappa > 0) e.bending = make_bending(ref, p.bending)->add_forces(x, f);
   if (p.k_area > 0 || p.k_local_area > 0) e.area = AreaPenalty(ref, p.k_area, p.k_local_area).add_forces(x, f);
   if (p.k_volume > 0) e.volume = VolumePenalty(ref, p.k_volume).add_forces(x, f);
   return f;
@@ -59,7 +59,7 @@ TEST(Membrane, AllTermsTogetherMatchTheGradientAndReportEachEnergy) {
   const Cell c = rbc();
   MembraneParams p;
   p.law = Skalak{1.0, 10.0};
-  p.kappa = 0.01;
+  p.bending.kappa = 0.01;
   p.k_area = 2.0;
   p.k_local_area = 1.0;
   p.k_volume = 4.0;
@@ -87,7 +87,7 @@ TEST(Membrane, TermsWithZeroModulusAreNotBuilt) {
   EXPECT_EQ(bare.bending(), nullptr);
   EXPECT_FALSE(bare.has_area_penalty());
   EXPECT_FALSE(bare.has_volume_penalty());
-  p.kappa = 0.1;
+  p.bending.kappa = 0.1;
   p.k_volume = 1.0;
   const Membrane more(c.mesh, p);
   EXPECT_NE(more.bending(), nullptr);
@@ -102,7 +102,7 @@ TEST(Membrane, OnePassEqualsTheTermsOneByOne) {
   const Points x = perturbed(cell.mesh.nodes, 0.05);
   std::vector<MembraneParams> cases;
   MembraneParams all{Skalak{1.0, 10.0}};
-  all.kappa = 0.01;
+  all.bending.kappa = 0.01;
   all.k_area = 2.0;
   all.k_local_area = 0.5;
   all.k_volume = 3.0;
