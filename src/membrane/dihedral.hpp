@@ -3,17 +3,23 @@
 //   E = kb sum_edges [ 1 - cos(theta_e - theta0_e) ],   theta = angle between the normals of the
 // two triangles at an edge (positive where the surface is convex).
 //
-// Calibration, by the fluid-free tests (tests/membrane/test_bending_modes.cpp): kb = 4 kappa / sqrt 3.
-// For equilateral triangles of edge l, theta_e = (l / sqrt 3) k_e, k_e the surface's curvature
-// across the edge; with 2 sqrt(3) / l^2 edges per area and the three edge directions averaged,
-// (kb/2) sum theta_e^2 becomes the energy density (kb / sqrt 3)(3/2 H^2 - 1/2 K). That is
-// Helfrich's 2 kappa H^2 for kb = 4 kappa / sqrt 3, plus a Gaussian term -(2 kappa / 3) K whose
-// integral the topology fixes: it lowers the sphere's energy to 2/3 of 8 pi kappa but adds no
-// force. (The sphere-energy calibration kb = 2 sqrt(3) kappa of the reference notes, 6.2, makes
-// every shape mode 1.5 times too stiff.)
-// Spontaneous curvature: theta0_e = c0 L_e / (2 sqrt 3), L_e the reference edge length, which
-// turns H^2 into (H - c0/2)^2; the Gaussian term then becomes (c1 - c0/2)(c2 - c0/2), which is
-// not topological, so the dihedral model is Helfrich's only for c0 = 0.
+// Calibration, by the fluid-free tests (tests/membrane/test_bending_modes.cpp): kb = 2 kappa / sqrt 3
+// gives the sphere's radial shape modes r = a (1 + eps Y_l0) Helfrich's energy (kappa/2)(l-1) l
+// (l+1)(l+2) eps^2 within 1.5% (l = 2, 3), as the cylinder does (reference notes 6.2). The
+// sphere-energy calibration kb = 2 sqrt(3) kappa made every mode 3 times too stiff.
+//
+// Not Helfrich's model all the same: its energy depends on how the triangles lie on the surface.
+// Sliding the nodes of a sphere along it by a (p grad Y20) changes E by 25 kappa p^2 and couples
+// to the normal mode by -33 kappa W p (Helfrich: 0 and 0, and the Helfrich operator converges to
+// them), at every level. A capsule in shear slides its membrane by a third of its normal
+// displacement (p = 5/4 Ca_Gs, W = 15/4 Ca_Gs + 5/4 Ca_Gs Gs/Ks: p = 0.3 W for C = 1), and with
+// that p the mode's energy falls from 12 kappa W^2 to 4.4 kappa W^2: its response to this
+// bending is about 3 times softer than Helfrich's. Measured coupled, D with bending over D without at
+// G = 0.005, Skalak C = 1: 0.72 against Helfrich's (and the linear theory's) 0.45. This is the
+// contradiction of issue 14, settled: the old calibration was 3x stiff and hid it.
+//
+// Spontaneous curvature: theta0_e = c0 L_e / (2 sqrt 3), L_e the reference edge length: the
+// dihedral angle of an equilateral mesh of edge L on a sphere of curvature c0 / 2.
 #include <vector>
 
 #include "membrane/bending.hpp"

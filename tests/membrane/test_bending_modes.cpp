@@ -126,6 +126,56 @@ TEST(BendingModes, DihedralCalibrationGivesHelfrichsModes) {
     EXPECT_NEAR(mode_coefficient(BendingModel::dihedral, 4, l) / helfrich_mode(l), 1.0, 0.02) << "l = " << l;
 }
 
+// The unit icosphere moved to x + W Y n + p grad_s Y (Y = Y20 about z): the l = 2 displacement
+// of the small-deformation theory of a capsule (reference notes 1.1), W normal, p tangential.
+Points normal_and_tangential(const Mesh& u, double W, double p) {
+  const double c = std::sqrt(5.0 / (4.0 * M_PI));
+  Points x = u.nodes;
+  for (Eigen::Index i = 0; i < x.cols(); ++i) {
+    const Eigen::Vector3d n = u.nodes.col(i);
+    const double z = n.z();
+    // grad_s Y20 = dY/dtheta e_theta = -3 c z sin(theta) e_theta = -3 c z (z x, z y, -(x^2 + y^2)).
+    const Eigen::Vector3d grad = -3.0 * c * z * Eigen::Vector3d(z * n.x(), z * n.y(), -(n.x() * n.x() + n.y() * n.y()));
+    x.col(i) = n + W * c * 0.5 * (3 * z * z - 1) * n + p * grad;
+  }
+  return x;
+}
+
+// Second derivatives of E(W, p) at 0 (kappa = 1, a = 1).
+Eigen::Vector3d mode_hessian(BendingModel model, int level) {
+  const Mesh u = icosphere(level);
+  const auto b = make_bending(u, {model, 1.0, 0.0});
+  const double e = 1e-3;
+  auto E = [&](double W, double p) { return b->energy(normal_and_tangential(u, W, p)); };
+  const double E0 = E(0, 0);
+  return {(E(e, 0) + E(-e, 0) - 2 * E0) / (e * e),
+          (E(e, e) - E(e, -e) - E(-e, e) + E(-e, -e)) / (4 * e * e),
+          (E(0, e) + E(0, -e) - 2 * E0) / (e * e)};
+}
+
+TEST(BendingModes, TangentialMotionCostsNoBendingEnergy) {
+  // Helfrich: sliding the membrane along itself is no bending (to first order a tangential
+  // displacement keeps the surface; its second-order normal part costs nothing at a critical
+  // point of E): d2E/dW2 = 2 x 12, d2E/dW dp = 0, d2E/dp2 = 0. The Helfrich operator converges
+  // to that; the dihedral model does not (dihedral.hpp: why its capsules deform ~3x too much).
+  double cross[6], tangential[6];
+  for (int level = 3; level <= 5; ++level) {
+    const Eigen::Vector3d h = mode_hessian(BendingModel::helfrich, level);
+    EXPECT_NEAR(h[0] / 24.0, 1.0, 0.02) << "level " << level;
+    cross[level] = std::abs(h[1]);
+    tangential[level] = std::abs(h[2]);
+  }
+  EXPECT_LT(cross[4], 0.02 * 24.0);
+  EXPECT_LT(tangential[4], 0.02 * 24.0);
+  EXPECT_LT(cross[5], cross[4]);
+  EXPECT_LT(tangential[5], tangential[4]);
+  const Eigen::Vector3d d = mode_hessian(BendingModel::dihedral, 4);
+  RecordProperty("dihedral_WW", std::to_string(d[0]));
+  RecordProperty("dihedral_Wp", std::to_string(d[1]));
+  RecordProperty("dihedral_pp", std::to_string(d[2]));
+  EXPECT_GT(std::abs(d[1]), 24.0) << "the dihedral model's W-p coupling is documented in dihedral.hpp";
+}
+
 TEST(BendingModes, SphereEnergyAndEquilibrium) {
   // E = kappa/2 (2/a - c0)^2 4 pi a^2 = 2 pi kappa (2 - c0 a)^2; with c0 = 0 the sphere is in
   // equilibrium, with c0 it feels the pressure f_n = kappa c0 (2 - c0 a) / a^2 (the shape

@@ -34,6 +34,22 @@ TEST(Scene, EveryKeyHasADefault) {
   EXPECT_GT(s.resolution, 10.0);  // level 4 biconcave: mean edge 0.09 R
   EXPECT_TRUE(sim::has(s.effects, sim::Effect::elasticity));
   EXPECT_FALSE(sim::has(s.effects, sim::Effect::bending));
+  EXPECT_EQ(s.bending_model, "helfrich");
+  EXPECT_DOUBLE_EQ(s.spontaneous_curvature, 0.0);
+}
+
+TEST(Scene, BendingModelAndSpontaneousCurvature) {
+  const scene::Scene s =
+      scene::parse("[cell]\nbending = 0.01\nbending_model = \"dihedral\"\nspontaneous_curvature = -2.09\n", "t");
+  const sim::RunSetup r = scene::run_setup(s);
+  EXPECT_EQ(r.bending_model, membrane::BendingModel::dihedral);
+  EXPECT_DOUBLE_EQ(r.flow.spontaneous_curvature, -2.09);
+  const scene::Scene back = scene::parse(scene::to_toml(s), "round trip");
+  EXPECT_EQ(back.bending_model, "dihedral");
+  EXPECT_DOUBLE_EQ(back.spontaneous_curvature, -2.09);
+  EXPECT_THAT(error_of("[cell]\nbending_model = \"kantor\"\n"),
+              HasSubstr("test.toml:2:17: cell.bending_model is \"kantor\"; allowed: \"helfrich\", \"dihedral\""));
+  EXPECT_THAT(error_of("[cell]\nspontaneous_curvature = \"flat\"\n"), HasSubstr("cell.spontaneous_curvature must be a number"));
 }
 
 TEST(Scene, UnknownKeysAndSectionsAreErrorsWithTheirLine) {

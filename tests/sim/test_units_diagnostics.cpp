@@ -20,12 +20,14 @@ TEST(Units, DimensionlessGroupsComeBackFromTheLatticeValues) {
   d.box = 10.0;
   d.tau = 0.9;
   d.bending = 0.01;
+  d.spontaneous_curvature = -2.09;
   const sim::LatticeUnits u = sim::derive(d);
   EXPECT_EQ(u.n, 70);
   EXPECT_NEAR(u.nu, 0.4 / 3.0, 1e-15);
   EXPECT_NEAR(u.gammadot * d.radius * d.radius / u.nu, d.Re, 1e-14);      // Re = gammadot R^2 / nu
   EXPECT_NEAR(u.mu * u.gammadot * d.radius / u.Es, d.G, 1e-14);           // G = mu gammadot R / Es
   EXPECT_NEAR(u.kappa / (u.Es * d.radius * d.radius), d.bending, 1e-14);
+  EXPECT_NEAR(u.c0 * d.radius, d.spontaneous_curvature, 1e-14);          // c0 R
   EXPECT_NEAR(2.0 * u.wall_speed / u.n, u.gammadot, 1e-16);              // walls n apart
   EXPECT_NEAR(u.steps_per_tstar * u.gammadot, 1.0, 1e-14);
   EXPECT_NEAR(u.membrane_stability, d.Re * u.nu / (d.G * d.radius), 1e-12);
