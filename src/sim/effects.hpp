@@ -12,7 +12,7 @@ namespace rbcx::sim {
 enum class Effect {
   shear,       // moving walls that drive u = gammadot y
   elasticity,  // the membrane's in-plane elastic forces (Skalak / neo-Hookean)
-  bending,     // dihedral bending forces (needs cell.bending > 0)
+  bending,     // bending forces, cell.bending_model (needs cell.bending > 0)
   area_constraint,    // global area penalty (needs cell.area_modulus > 0)
   volume_constraint,  // global volume penalty (needs cell.volume_modulus > 0)
   marker,      // tracking of the marker node's angle
