@@ -289,3 +289,53 @@ TEST(BendingModes, EvansFungCurvatureAndForceAlongTheProfile) {
   EXPECT_LT(pole_err[5], pole_err[4]);
   EXPECT_LT(pole_err[4], pole_err[3]);
 }
+
+TEST(BendingModes, EvansFungForceInTheWeakSense) {
+  // The fluid receives the bending force spread by a smooth kernel, so what must converge is
+  // the force against smooth fields: for a normal displacement phi(r) n of the disc,
+  // dE = -sum_i F_i . phi(r_i) n_i must approach -int f_n phi dA of the exact curve. Test fields
+  // vanish beyond r = 0.8 R0 (the steep rim left out, as above), s = r / 0.8:
+  //   phi_0 = (1 - s^2)^2,  phi_1 = s^2 (1 - s^2)^2,  phi_2 = s^4 (1 - s^2)^2.
+  auto phi = [](int k, double r) {
+    const double s2 = r * r / 0.64;
+    return s2 >= 1.0 ? 0.0 : std::pow(s2, k) * (1.0 - s2) * (1.0 - s2);
+  };
+  // Exact: both faces, dA = 2 pi r sqrt(1 + h'^2) dr; Simpson on [0.01, 0.8], the pole's disc
+  // of radius 0.01 from the pole value.
+  auto exact = [&](int k) {
+    const int n = 1600;
+    const double a = 0.01, b = 0.8, h = (b - a) / n;
+    double sum = 0.0;
+    for (int j = 0; j <= n; ++j) {
+      const double r = a + j * h, w = (j == 0 || j == n) ? 1.0 : (j % 2 ? 4.0 : 2.0);
+      sum += w * EvansFung::force(r) * phi(k, r) * 2.0 * M_PI * r * std::sqrt(1.0 + EvansFung::slope(r) * EvansFung::slope(r));
+    }
+    return 2.0 * (sum * h / 3.0 + EvansFung::at_pole(EvansFung::force) * phi(k, 0.0) * M_PI * a * a);
+  };
+  for (int k = 0; k <= 2; ++k) {
+    const double want = exact(k);
+    double err[6];
+    for (int level = 3; level <= 5; ++level) {
+      const Mesh u = icosphere(level);
+      const Points x = evans_fung(u.nodes, 1.0);
+      const auto b = make_bending({x, u.triangles}, {BendingModel::helfrich, 1.0, 0.0});
+      Points f = Points::Zero(3, x.cols());
+      b->add_forces(x, f);
+      double got = 0.0;
+      for (Eigen::Index i = 0; i < x.cols(); ++i) {
+        const double r = std::hypot(x(0, i), x(2, i));
+        if (r >= 0.8) continue;
+        // The exact outward normal of the face the node is on: grad(+-y - h(r)).
+        const double hp = EvansFung::slope(r), side = x(1, i) >= 0.0 ? 1.0 : -1.0;
+        const Eigen::Vector3d n(r > 0 ? -hp * x(0, i) / r : 0.0, side, r > 0 ? -hp * x(2, i) / r : 0.0);
+        got += f.col(i).dot(n.normalized()) * phi(k, r);
+      }
+      err[level] = std::abs(got / want - 1.0);
+      char key[32];
+      std::snprintf(key, sizeof key, "phi%d_level%d", k, level);
+      RecordProperty(key, std::to_string(got / want - 1.0));
+    }
+    EXPECT_LT(err[4], 0.05) << "phi_" << k;
+    EXPECT_LT(err[5], err[4]) << "phi_" << k;
+  }
+}
