@@ -56,6 +56,11 @@ void BM_Bending(benchmark::State& st) {
   p.bending.kappa = 0.01;
   term(st, p);
 }
+void BM_BendingDihedral(benchmark::State& st) {
+  MembraneParams p = nothing();
+  p.bending = {BendingModel::dihedral, 0.01, 0.0};
+  term(st, p);
+}
 void BM_AreaGlobalAndLocal(benchmark::State& st) {
   MembraneParams p = nothing();
   p.k_area = p.k_local_area = 1.0;
@@ -76,6 +81,7 @@ void BM_AllTerms(benchmark::State& st) {
 BENCHMARK(BM_Skalak)->DenseRange(3, 5)->UseRealTime();
 BENCHMARK(BM_NeoHookean)->DenseRange(3, 5)->UseRealTime();
 BENCHMARK(BM_Bending)->DenseRange(3, 5)->UseRealTime();
+BENCHMARK(BM_BendingDihedral)->DenseRange(3, 5)->UseRealTime();
 BENCHMARK(BM_AreaGlobalAndLocal)->DenseRange(3, 5)->UseRealTime();
 BENCHMARK(BM_Volume)->DenseRange(3, 5)->UseRealTime();
 BENCHMARK(BM_AllTerms)->DenseRange(3, 5)->UseRealTime();

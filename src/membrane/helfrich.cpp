@@ -1,91 +1,222 @@
 #include "membrane/helfrich.hpp"
 
-#include <Eigen/Geometry>
 #include <cmath>
 
 namespace rbcx::membrane {
 
 namespace {
-using V3 = Eigen::Vector3d;
-inline V3 pos(const NodeQuads& x, int i) { return {x[i][0], x[i][1], x[i][2]}; }
-inline void add(NodeQuads& f, int i, const V3& v) { f[i] += Lanes{v.x(), v.y(), v.z(), 0.0}; }
+// Three coordinates of one element (double) or four (Lanes), with the few operations the
+// passes need; always inlined, so the components stay in registers.
+template <class V>
+struct P3 {
+  V x, y, z;
+};
+template <class V>
+[[gnu::always_inline]] inline P3<V> operator-(const P3<V>& a, const P3<V>& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+template <class V>
+[[gnu::always_inline]] inline P3<V> operator+(const P3<V>& a, const P3<V>& b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+template <class V>
+[[gnu::always_inline]] inline P3<V> operator*(V s, const P3<V>& a) {
+  return {s * a.x, s * a.y, s * a.z};
+}
+template <class V>
+[[gnu::always_inline]] inline V dot(const P3<V>& a, const P3<V>& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+template <class V>
+[[gnu::always_inline]] inline P3<V> cross(const P3<V>& a, const P3<V>& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+
+inline double lane_of(double v, int) { return v; }
+inline double lane_of(Lanes v, int l) { return v[l]; }
+
+// Per-node scalars of the element corners at off[] into lanes.
+inline void node_values(const double* a, const NodeOffset (&off)[1], double& v) { v = a[node_of(off[0])]; }
+inline void node_values(const double* a, const NodeOffset (&off)[4], Lanes& v) {
+  v = Lanes{a[node_of(off[0])], a[node_of(off[1])], a[node_of(off[2])], a[node_of(off[3])]};
+}
+
+template <class V, int n>
+[[gnu::always_inline]] inline P3<V> corner(const Lanes* X, const NodeOffset (&off)[n]) {
+  P3<V> p;
+  gather(X, off, p.x, p.y, p.z);
+  return p;
+}
+
+template <int n>
+[[gnu::always_inline]] inline void add_corner(Lanes* F, const NodeOffset (&off)[n], const P3<Lanes>& v) {
+  Lanes r[4];
+  quads_of(v.x, v.y, v.z, r);
+  for (int l = 0; l < n; ++l) at(F, off[l]) += r[l];
+}
+template <int n>
+[[gnu::always_inline]] inline void add_corner(Lanes* F, const NodeOffset (&off)[n], const P3<double>& v) {
+  at(F, off[0]) += Lanes{v.x, v.y, v.z, 0.0};
+}
+
+// atan2(s, c) in lanes, for angles short of +-pi: three half-angle steps t -> t / (1 + sqrt(1 + t^2))
+// (tan(theta/2) = s / (r + c) first) bring tan(theta/8) below tan(pi/16) = 0.199 for |theta| <=
+// pi/2, where the Taylor series of atan to t^21 is exact to 1e-17 (still 1e-10 at pi).
+template <class V>
+[[gnu::always_inline]] inline V lane_atan2(V s, V c) {
+  V t = s / (lane_sqrt(s * s + c * c) + c);
+  t = t / (1.0 + lane_sqrt(1.0 + t * t));
+  t = t / (1.0 + lane_sqrt(1.0 + t * t));
+  const V z = t * t;
+  V p = V{} + 1.0 / 21.0;
+  for (int k = 9; k >= 0; --k) p = ((k % 2 ? -1.0 : 1.0) / (2 * k + 1)) + z * p;
+  return 8.0 * t * p;
+}
 }  // namespace
 
-HelfrichBending::HelfrichBending(const Mesh& ref, double kappa, double c0)
-    : hinges_(hinges(ref)), tri_(ref.triangles), kappa_(kappa), H0_(0.5 * c0) {}
+HelfrichBending::HelfrichBending(const Mesh& ref, double kappa, double c0) : kappa_(kappa), H0_(0.5 * c0) {
+  for (const Hinge& h : hinges(ref)) hinges_.push_back({{node_offset(h.a), node_offset(h.b), node_offset(h.c), node_offset(h.d)}});
+  for (const Triangle& t : ref.triangles) tri_.push_back({{node_offset(t[0]), node_offset(t[1]), node_offset(t[2])}});
+}
 
-double HelfrichBending::curvatures(const NodeQuads& x) const {
-  const std::size_t n = x.size();
-  M_.assign(n, 0.0);
-  A_.assign(n, 0.0);
-  H_.resize(n);
-  len_.resize(hinges_.size());
+// Both passes walk the hinges and the triangles four at a time in vector lanes, then the rest
+// one by one (the same arithmetic), adding into the per-node sums in element order.
+template <class Fn>
+void HelfrichBending::each_hinge(Fn&& fn) const {
+  const int n = static_cast<int>(hinges_.size());
+  int k = 0;
+  for (; k + lane_count <= n; k += lane_count) fn(Lanes{}, k);
+  for (; k < n; ++k) fn(0.0, k);
+}
+template <class Fn>
+void HelfrichBending::each_triangle(Fn&& fn) const {
+  const int n = static_cast<int>(tri_.size());
+  int k = 0;
+  for (; k + lane_count <= n; k += lane_count) fn(Lanes{}, k);
+  for (; k < n; ++k) fn(0.0, k);
+}
+
+double HelfrichBending::curvatures(const NodeQuads& xq) const {
+  const Lanes* X = xq.data();
+  const std::size_t nn = xq.size();
+  M_.assign(nn, 0.0);
+  A_.assign(nn, 0.0);
+  H_.resize(nn);
+  h2_.resize(nn);
   theta_.resize(hinges_.size());
-  // Voronoi areas: corner m's angle gives each end of its opposite edge cot(theta_m) L_m^2 / 8.
-  for (const Triangle& t : tri_)
-    for (int m = 0; m < 3; ++m) {
-      const int ia = t[(m + 1) % 3], ib = t[(m + 2) % 3];
-      const V3 u = pos(x, ia) - pos(x, t[m]), v = pos(x, ib) - pos(x, t[m]);
-      const double q = u.dot(v) / u.cross(v).norm() * (u - v).squaredNorm() / 8.0;
-      A_[ia] += q;
-      A_[ib] += q;
+  // Voronoi areas: corner m's angle gives each end of its opposite edge cot(theta_m) L_m^2 / 8,
+  // cot(theta_m) = D_m / S with S = |e01 x e02| the same at every corner.
+  each_triangle([&](auto zero, int k0) {
+    using V = decltype(zero);
+    constexpr int lanes = sizeof(V) / sizeof(double);
+    NodeOffset off[3][lanes];
+    for (int j = 0; j < 3; ++j)
+      for (int l = 0; l < lanes; ++l) off[j][l] = tri_[k0 + l].v[j];
+    const P3<V> p0 = corner<V>(X, off[0]), p1 = corner<V>(X, off[1]), p2 = corner<V>(X, off[2]);
+    const P3<V> e01 = p1 - p0, e02 = p2 - p0, e12 = p2 - p1;
+    const P3<V> n = cross(e01, e02);
+    const V s8 = 0.125 / lane_sqrt(dot(n, n));
+    const V q0 = dot(e01, e02) * dot(e12, e12) * s8;   // corner 0: its edge 1-2
+    const V q1 = -dot(e12, e01) * dot(e02, e02) * s8;  // corner 1: edge 2-0
+    const V q2 = dot(e02, e12) * dot(e01, e01) * s8;   // corner 2: edge 0-1
+    const V a0 = q1 + q2, a1 = q0 + q2, a2 = q0 + q1;
+    for (int l = 0; l < lanes; ++l) {
+      A_[node_of(off[0][l])] += lane_of(a0, l);
+      A_[node_of(off[1][l])] += lane_of(a1, l);
+      A_[node_of(off[2][l])] += lane_of(a2, l);
     }
-  for (std::size_t e = 0; e < hinges_.size(); ++e) {
-    const Hinge& h = hinges_[e];
-    const V3 a = pos(x, h.a), b = pos(x, h.b);
-    len_[e] = (b - a).norm();
-    theta_[e] = dihedral_angle(a, b, pos(x, h.c), pos(x, h.d));
-    const double m = 0.25 * len_[e] * theta_[e];
-    M_[h.a] += m;
-    M_[h.b] += m;
-  }
+  });
+  // Edge terms: theta and L theta / 4 into both ends' M.
+  each_hinge([&](auto zero, int k0) {
+    using V = decltype(zero);
+    constexpr int lanes = sizeof(V) / sizeof(double);
+    NodeOffset off[4][lanes];
+    for (int j = 0; j < 4; ++j)
+      for (int l = 0; l < lanes; ++l) off[j][l] = hinges_[k0 + l].v[j];
+    const P3<V> a = corner<V>(X, off[0]);
+    const P3<V> e = corner<V>(X, off[1]) - a, c = corner<V>(X, off[2]) - a, d = corner<V>(X, off[3]) - a;
+    const P3<V> n1 = cross(e, c), n2 = cross(d, e);
+    const V L = lane_sqrt(dot(e, e));
+    const V th = lane_atan2(dot(cross(n1, n2), e) / L, dot(n1, n2));
+    const V m = 0.25 * L * th;
+    for (int l = 0; l < lanes; ++l) {
+      theta_[static_cast<std::size_t>(k0 + l)] = lane_of(th, l);
+      M_[node_of(off[0][l])] += lane_of(m, l);
+      M_[node_of(off[1][l])] += lane_of(m, l);
+    }
+  });
   double E = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < nn; ++i) {
     H_[i] = M_[i] / A_[i];
+    h2_[i] = H_[i] * H_[i] - H0_ * H0_;
     E += A_[i] * (H_[i] - H0_) * (H_[i] - H0_);
   }
   return 2.0 * kappa_ * E;
 }
 
-double HelfrichBending::add_forces(const NodeQuads& x, NodeQuads& f) const {
-  const double E = curvatures(x);
+double HelfrichBending::add_forces(const NodeQuads& xq, NodeQuads& fq) const {
+  const double E = curvatures(xq);
+  const Lanes* X = xq.data();
+  Lanes* F = fq.data();
   // Through M: each edge's L theta enters M_a and M_b with weight 1/4, so dE/d(L theta) =
   // kappa (H_a + H_b - 2 H0). Gradients of L (along the edge) and theta (Bridson, Marino &
   // Fedkiw 2003: the wings along their triangle's normal, the edge ends share the rest).
-  for (std::size_t e = 0; e < hinges_.size(); ++e) {
-    const Hinge& h = hinges_[e];
-    const double w = kappa_ * (H_[h.a] + H_[h.b] - 2.0 * H0_);
-    const V3 a = pos(x, h.a), b = pos(x, h.b), c = pos(x, h.c), d = pos(x, h.d);
-    const V3 ed = b - a, n1 = ed.cross(c - a), n2 = (d - a).cross(ed);
-    const double L = len_[e];
-    const V3 u = ed / L;
-    const V3 g1 = n1 / n1.squaredNorm(), g2 = n2 / n2.squaredNorm();
-    const V3 dth_c = -L * g1, dth_d = -L * g2;
-    const V3 dth_a = (b - c).dot(u) * g1 + (b - d).dot(u) * g2;
-    const V3 dth_b = (c - a).dot(u) * g1 + (d - a).dot(u) * g2;
-    const double th = theta_[e];
-    add(f, h.a, -w * (-th * u + L * dth_a));
-    add(f, h.b, -w * (th * u + L * dth_b));
-    add(f, h.c, -w * L * dth_c);
-    add(f, h.d, -w * L * dth_d);
-  }
-  // Through A: dE/dA_i = -2 kappa (H_i^2 - H0^2). Per corner m of a triangle, with u = p_a - p_m,
-  // v = p_b - p_m (a, b the ends of the opposite edge), D = u.v, S = |u x v|, Q = |u - v|^2:
-  // g = cot(theta_m) Q = D Q / S enters A_a and A_b with weight 1/8, and
+  each_hinge([&](auto zero, int k0) {
+    using V = decltype(zero);
+    constexpr int lanes = sizeof(V) / sizeof(double);
+    NodeOffset off[4][lanes];
+    for (int j = 0; j < 4; ++j)
+      for (int l = 0; l < lanes; ++l) off[j][l] = hinges_[k0 + l].v[j];
+    V Ha, Hb, th;
+    node_values(H_.data(), off[0], Ha);
+    node_values(H_.data(), off[1], Hb);
+    load_lanes(theta_.data() + k0, th);
+    const V w = -kappa_ * (Ha + Hb - 2.0 * H0_);  // the force is w times the gradient of L theta
+    const P3<V> a = corner<V>(X, off[0]);
+    const P3<V> e = corner<V>(X, off[1]) - a, c = corner<V>(X, off[2]) - a, d = corner<V>(X, off[3]) - a;
+    const P3<V> n1 = cross(e, c), n2 = cross(d, e);
+    const V L = lane_sqrt(dot(e, e)), inv_L = 1.0 / L;
+    const P3<V> g1 = (1.0 / dot(n1, n1)) * n1, g2 = (1.0 / dot(n2, n2)) * n2;
+    const V ca = dot(c, e) * inv_L, da = dot(d, e) * inv_L;  // (c - a).u, (d - a).u
+    const V wL = w * L, wth = w * th * inv_L;
+    // grad_a theta = (b - c).u g1 + (b - d).u g2, grad_b theta = (c - a).u g1 + (d - a).u g2,
+    // grad_c theta = -L g1, grad_d theta = -L g2; grad_a L = -u, grad_b L = u.
+    add_corner(F, off[0], (wL * (L - ca)) * g1 + (wL * (L - da)) * g2 + (-wth) * e);
+    add_corner(F, off[1], (wL * ca) * g1 + (wL * da) * g2 + wth * e);
+    add_corner(F, off[2], (-wL * L) * g1);
+    add_corner(F, off[3], (-wL * L) * g2);
+  });
+  // Through A: dE/dA_i = -2 kappa (H_i^2 - H0^2). Per corner m, with u = p_a - p_m, v = p_b - p_m
+  // (a, b the ends of the opposite edge), D = u.v, S = |u x v|, Q = |u - v|^2: g = cot(theta_m) Q
+  // = D Q / S enters A_a and A_b with weight 1/8, and
   //   dg/du = (Q v + 2 D (u - v)) / S - (D Q / S^2) dS/du,  dS/du = (|v|^2 u - D v) / S,
   //   dg/dv = (Q u - 2 D (u - v)) / S - (D Q / S^2) dS/dv,  dS/dv = (|u|^2 v - D u) / S.
-  for (const Triangle& t : tri_)
+  each_triangle([&](auto zero, int k0) {
+    using V = decltype(zero);
+    constexpr int lanes = sizeof(V) / sizeof(double);
+    NodeOffset off[3][lanes];
+    for (int j = 0; j < 3; ++j)
+      for (int l = 0; l < lanes; ++l) off[j][l] = tri_[k0 + l].v[j];
+    const P3<V> p[3] = {corner<V>(X, off[0]), corner<V>(X, off[1]), corner<V>(X, off[2])};
+    V h[3];
+    for (int j = 0; j < 3; ++j) node_values(h2_.data(), off[j], h[j]);
+    P3<V> f[3] = {{V{}, V{}, V{}}, {V{}, V{}, V{}}, {V{}, V{}, V{}}};
+    const P3<V> n = cross(p[1] - p[0], p[2] - p[0]);
+    const V S = lane_sqrt(dot(n, n)), inv_S = 1.0 / S;
     for (int m = 0; m < 3; ++m) {
-      const int ia = t[(m + 1) % 3], ib = t[(m + 2) % 3];
-      const double w = -2.0 * kappa_ * ((H_[ia] * H_[ia] - H0_ * H0_) + (H_[ib] * H_[ib] - H0_ * H0_)) / 8.0;
-      const V3 u = pos(x, ia) - pos(x, t[m]), v = pos(x, ib) - pos(x, t[m]), uv = u - v;
-      const double D = u.dot(v), S = u.cross(v).norm(), Q = uv.squaredNorm(), r = D * Q / (S * S);
-      const V3 dSu = (v.squaredNorm() * u - D * v) / S, dSv = (u.squaredNorm() * v - D * u) / S;
-      const V3 gu = (Q * v + 2.0 * D * uv) / S - r * dSu, gv = (Q * u - 2.0 * D * uv) / S - r * dSv;
-      add(f, ia, -w * gu);
-      add(f, ib, -w * gv);
-      add(f, t[m], w * (gu + gv));
+      const int ia = (m + 1) % 3, ib = (m + 2) % 3;
+      const V w = (0.25 * kappa_) * (h[ia] + h[ib]);  // -dE/dg = 2 kappa (h_a + h_b) / 8
+      const P3<V> u = p[ia] - p[m], v = p[ib] - p[m], uv = u - v;
+      const V D = dot(u, v), Q = dot(uv, uv), r = D * Q * inv_S * inv_S;
+      const P3<V> dSu = inv_S * ((dot(v, v) * u) - (D * v)), dSv = inv_S * ((dot(u, u) * v) - (D * u));
+      const P3<V> gu = inv_S * ((Q * v) + ((2.0 * D) * uv)) - (r * dSu);
+      const P3<V> gv = inv_S * ((Q * u) - ((2.0 * D) * uv)) - (r * dSv);
+      f[ia] = f[ia] + w * gu;
+      f[ib] = f[ib] + w * gv;
+      f[m] = f[m] - w * (gu + gv);
     }
+    for (int j = 0; j < 3; ++j) add_corner(F, off[j], f[j]);
+  });
   return E;
 }
 

@@ -31,14 +31,24 @@ class HelfrichBending final : public Bending {
   std::vector<double> mean_curvature(const Points& x) const override;
 
  private:
-  // Pass 1: edge lengths, dihedral angles, node areas and mean curvatures of x; the energy.
+  // Pass 1: Voronoi areas, dihedral angles, mean curvatures of x; returns the energy.
   double curvatures(const NodeQuads& x) const;
+  template <class Fn>
+  void each_hinge(Fn&& fn) const;
+  template <class Fn>
+  void each_triangle(Fn&& fn) const;
 
-  std::vector<Hinge> hinges_;
-  std::vector<Triangle> tri_;
+  struct HingeCorners {
+    NodeOffset v[4];  // a, b, c, d (Hinge)
+  };
+  struct TriangleCorners {
+    NodeOffset v[3];
+  };
+  std::vector<HingeCorners> hinges_;
+  std::vector<TriangleCorners> tri_;
   double kappa_, H0_;
-  // Scratch of the last evaluation, per hinge (L, theta) and per node (M, A, H).
-  mutable std::vector<double> len_, theta_, M_, A_, H_;
+  // Scratch of the last evaluation: theta per hinge; M, A, H and H^2 - H0^2 per node.
+  mutable std::vector<double> theta_, M_, A_, H_, h2_;
 };
 
 }  // namespace rbcx::membrane
