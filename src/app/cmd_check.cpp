@@ -86,8 +86,9 @@ int cmd_check(int argc, char** argv) {
       model.seconds_per_step(cells, cell.mesh.size(), sim::kernel_points(coupling::width(setup.kernel)));
 
   std::printf("scene %s\n", s.source.c_str());
-  std::printf("  cell      %s, %s law C = %g, bending %g, level %d (%d nodes), theta0 %g deg\n", s.shape.c_str(),
-              s.law.c_str(), s.C, s.bending, s.mesh_level, cell.mesh.size(), s.theta0_deg);
+  std::printf("  cell      %s, %s law C = %g, bending %g (%s, c0 R = %g), level %d (%d nodes), theta0 %g deg\n",
+              s.shape.c_str(), s.law.c_str(), s.C, s.bending, s.bending_model.c_str(), s.spontaneous_curvature,
+              s.mesh_level, cell.mesh.size(), s.theta0_deg);
   std::printf("  flow      G = %g, Re = %g%s\n", s.G, s.Re, s.Re_auto ? " (auto)" : "");
   std::printf("  lattice   %d^3 cells (box %g R, R = %.3g dx%s), tau = %g (nu = %.4g), %s, kernel %s\n", u.n, s.box,
               s.resolution, s.resolution_match ? ", matched to the mesh" : "", u.tau, u.nu, s.collision.c_str(),
