@@ -20,6 +20,10 @@ template <class V>
   return {a.x + b.x, a.y + b.y, a.z + b.z};
 }
 template <class V>
+[[gnu::always_inline]] inline P3<V> operator-(V s, const P3<V>& a) {  // s - a, for V{} - a
+  return {s - a.x, s - a.y, s - a.z};
+}
+template <class V>
 [[gnu::always_inline]] inline P3<V> operator*(V s, const P3<V>& a) {
   return {s * a.x, s * a.y, s * a.z};
 }
@@ -201,16 +205,21 @@ double HelfrichBending::add_forces(const NodeQuads& xq, NodeQuads& fq) const {
     V h[3];
     for (int j = 0; j < 3; ++j) node_values(h2_.data(), off[j], h[j]);
     P3<V> f[3] = {{V{}, V{}, V{}}, {V{}, V{}, V{}}, {V{}, V{}, V{}}};
-    const P3<V> n = cross(p[1] - p[0], p[2] - p[0]);
-    const V S = lane_sqrt(dot(n, n)), inv_S = 1.0 / S;
+    // Edges ed_m opposite corner m (ed_0 = p2 - p1, cyclic) and their squared lengths, shared by
+    // the corners: corner m has u = ed_{m+2}, v = -ed_{m+1}.
+    const P3<V> ed[3] = {p[2] - p[1], p[0] - p[2], p[1] - p[0]};
+    const V l2[3] = {dot(ed[0], ed[0]), dot(ed[1], ed[1]), dot(ed[2], ed[2])};
+    const P3<V> n = cross(ed[2], ed[0]);
+    const V inv_S = 1.0 / lane_sqrt(dot(n, n));
     for (int m = 0; m < 3; ++m) {
       const int ia = (m + 1) % 3, ib = (m + 2) % 3;
       const V w = (0.25 * kappa_) * (h[ia] + h[ib]);  // -dE/dg = 2 kappa (h_a + h_b) / 8
-      const P3<V> u = p[ia] - p[m], v = p[ib] - p[m], uv = u - v;
-      const V D = dot(u, v), Q = dot(uv, uv), r = D * Q * inv_S * inv_S;
-      const P3<V> dSu = inv_S * ((dot(v, v) * u) - (D * v)), dSv = inv_S * ((dot(u, u) * v) - (D * u));
-      const P3<V> gu = inv_S * ((Q * v) + ((2.0 * D) * uv)) - (r * dSu);
-      const P3<V> gv = inv_S * ((Q * u) - ((2.0 * D) * uv)) - (r * dSv);
+      const P3<V>& u = ed[ib];
+      const P3<V> v = V{} - ed[ia];
+      const V D = dot(u, v), Q = l2[m], r = D * Q * inv_S * inv_S;
+      const P3<V> dSu = inv_S * ((l2[ia] * u) - (D * v)), dSv = inv_S * ((l2[ib] * v) - (D * u));
+      const P3<V> gu = inv_S * ((Q * v) - ((2.0 * D) * ed[m])) - (r * dSu);  // u - v = -ed_m
+      const P3<V> gv = inv_S * ((Q * u) + ((2.0 * D) * ed[m])) - (r * dSv);
       f[ia] = f[ia] + w * gu;
       f[ib] = f[ib] + w * gv;
       f[m] = f[m] - w * (gu + gv);
