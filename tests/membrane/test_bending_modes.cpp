@@ -218,7 +218,7 @@ TEST(BendingModes, SphereEnergyAndEquilibrium) {
 // there. f_n both pointwise and as the fluid receives it: averaged (by area) over the nodes
 // within `window` of each node, the exact curve likewise.
 struct ProfileErrors {
-  double H, f_node, f_window;
+  double H, f_node, f_window, f_ring;
 };
 ProfileErrors disc_errors(int level, double r_max, double window) {
   const Mesh u = icosphere(level);
@@ -238,7 +238,7 @@ ProfileErrors disc_errors(int level, double r_max, double window) {
       f_max = std::max(f_max, std::abs(f_exact[i]));
     }
   }
-  ProfileErrors e{0.0, 0.0, 0.0};
+  ProfileErrors e{0.0, 0.0, 0.0, 0.0};
   for (Eigen::Index i = 0; i < x.cols(); ++i) {
     if (r[i] > r_max) continue;
     e.H = std::max(e.H, std::abs(H[i] - H_exact[i]) / H_max);
@@ -252,6 +252,17 @@ ProfileErrors disc_errors(int level, double r_max, double window) {
       }
     e.f_window = std::max(e.f_window, std::abs(sum - sum_exact) / area / f_max);
   }
+  // The profile curve of f_n: area-weighted means over rings of width `window` in r (both faces).
+  const int bins = static_cast<int>(r_max / window);
+  std::vector<double> fs(bins, 0.0), es(bins, 0.0), as(bins, 0.0);
+  for (Eigen::Index i = 0; i < x.cols(); ++i) {
+    const int k = static_cast<int>(r[i] / window);
+    if (k >= bins) continue;
+    fs[k] += fn[i] * A[i];
+    es[k] += f_exact[i] * A[i];
+    as[k] += A[i];
+  }
+  for (int k = 0; k < bins; ++k) e.f_ring = std::max(e.f_ring, std::abs(fs[k] - es[k]) / as[k] / f_max);
   return e;
 }
 
@@ -262,10 +273,11 @@ TEST(BendingModes, EvansFungCurvatureAndForceAlongTheProfile) {
   EXPECT_NEAR(EvansFung::at_pole(EvansFung::force) / 123.59, 1.0, 0.002);
   // H along the whole profile inside r = 0.8 R0 (slope |h'| < 0.41; the rim beyond is the
   // steep region): within 5% at levels 4 and 5, and converging. The force density f_n, a fourth
-  // derivative of the shape, converges at the dimple's centre (a regular six-valent patch), but
-  // not at every node: its errors, pointwise and over a window of two mesh edges (the reach of
-  // the 4-point kernel at edge = dx), are recorded, not asserted (issue 14 keeps this open).
-  double H_err[6], pole_err[6];
+  // derivative of the shape, converges as a profile (area means over rings two mesh edges wide,
+  // within 5% at level 5) and at the dimple's centre (a regular six-valent patch), but not node
+  // by node: its node-wise errors, and those over a ball of two mesh edges (the reach of the
+  // 4-point kernel at edge = dx), are recorded, not asserted (issue 14 keeps this open).
+  double H_err[6], pole_err[6], ring_err[6];
   for (int level = 3; level <= 5; ++level) {
     const double edge = 0.6 / (1 << level);  // mean edge of the unit-R0 disc, ~0.6 R0 / 2^level
     const ProfileErrors e = disc_errors(level, 0.8, 2.0 * edge);
@@ -280,6 +292,8 @@ TEST(BendingModes, EvansFungCurvatureAndForceAlongTheProfile) {
     RecordProperty(std::string(key) + "_H", std::to_string(e.H));
     RecordProperty(std::string(key) + "_f_node", std::to_string(e.f_node));
     RecordProperty(std::string(key) + "_f_window", std::to_string(e.f_window));
+    RecordProperty(std::string(key) + "_f_ring", std::to_string(e.f_ring));
+    ring_err[level] = e.f_ring;
     RecordProperty(std::string(key) + "_f_pole", std::to_string(pole_err[level]));
   }
   EXPECT_LT(H_err[4], 0.05);
@@ -288,6 +302,9 @@ TEST(BendingModes, EvansFungCurvatureAndForceAlongTheProfile) {
   EXPECT_LT(pole_err[5], 0.05);
   EXPECT_LT(pole_err[5], pole_err[4]);
   EXPECT_LT(pole_err[4], pole_err[3]);
+  EXPECT_LT(ring_err[5], 0.05);
+  EXPECT_LT(ring_err[5], ring_err[4]);
+  EXPECT_LT(ring_err[4], ring_err[3]);
 }
 
 TEST(BendingModes, EvansFungForceInTheWeakSense) {
