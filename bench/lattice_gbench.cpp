@@ -1,18 +1,25 @@
-// Google Benchmark view of the lattice step: MLUPS and the fraction of the STREAM triad
-// bandwidth (measured in this same run) that 19 loads + 19 stores per cell reach.
+// Google Benchmark view of the lattice step: MLUPS and the fraction of the roofline (an in-place
+// update of 19 streams of the lattice's stride and precision, stream.hpp, measured in this same
+// run) that 19 loads + 19 stores per cell reach.
 #include <benchmark/benchmark.h>
 
 #include <map>
+#include <tuple>
 
 #include "bench/stream.hpp"
 #include "lattice/lattice.hpp"
 
 namespace {
 
-double triad(int threads) {
-  static std::map<int, double> cache;
-  auto it = cache.find(threads);
-  if (it == cache.end()) it = cache.emplace(threads, rbcx::perf::stream_triad(threads).bytes_per_second).first;
+// One reference per thread count, size and precision, measured once per process.
+template <class T>
+double in_place(int threads, std::size_t elements) {
+  static std::map<std::tuple<int, std::size_t>, double> cache;
+  const auto key = std::make_tuple(threads, elements);
+  auto it = cache.find(key);
+  if (it == cache.end())
+    it = cache.emplace(key, rbcx::perf::in_place_streams<T>(threads, rbcx::lattice::d3q19::Q, elements).bytes_per_second)
+             .first;
   return it->second;
 }
 
@@ -21,7 +28,6 @@ void BM_LatticeStep(benchmark::State& state) {
   using namespace rbcx::lattice;
   const int n = static_cast<int>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
-  const double stream = triad(threads);
   Params p;
   p.nx = p.ny = p.nz = n;
   p.tau = 0.8;
@@ -33,11 +39,12 @@ void BM_LatticeStep(benchmark::State& state) {
   lat.init_shear();
   lat.set_uniform_force(1e-6, 0.0, 0.0);
   lat.run(2);
+  const double roofline = in_place<T>(threads, lat.state_size() / d3q19::Q);
   for (auto _ : state) lat.run(2);
   const double updates = 2.0 * static_cast<double>(lat.cells()) * state.iterations();
   state.counters["MLUPS"] = benchmark::Counter(updates * 1e-6, benchmark::Counter::kIsRate);
   state.counters["roofline_fraction"] =
-      benchmark::Counter(updates * 2.0 * d3q19::Q * sizeof(T) / stream, benchmark::Counter::kIsRate);
+      benchmark::Counter(updates * 2.0 * d3q19::Q * sizeof(T) / roofline, benchmark::Counter::kIsRate);
 }
 
 BENCHMARK_TEMPLATE(BM_LatticeStep, double)->ArgsProduct({{64, 128}, {1, 2}})->UseRealTime()->Unit(benchmark::kMillisecond);

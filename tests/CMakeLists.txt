@@ -42,6 +42,9 @@ rbcx_test(test_sim_validation validation
   sim/test_capsule.cpp
   sim/test_capsule_neohookean.cpp
   sim/test_capsule_bending.cpp)
+# Capsules at R = 8, 12, 16: on demand (`ctest -L long`).
+rbcx_test(test_capsule_convergence long
+  sim/test_capsule_convergence.cpp)
 
 set(RBCX_TEST_LIBS rbcx_study rbcx_view rbcx_sim)
 rbcx_test(test_study_fast fast

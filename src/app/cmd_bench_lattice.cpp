@@ -1,4 +1,5 @@
-// `rbcx bench lattice`: the D3Q19 step against the memory roofline (STREAM triad).
+// `rbcx bench lattice`: the D3Q19 step against the memory roofline (an in-place update of 19
+// streams, the sweep's own pattern), with the STREAM triad beside it.
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -15,9 +16,11 @@ namespace {
 const char* lattice_usage =
     "usage: rbcx bench lattice [--sizes 64,128] [--threads 1,2] [--precision double,float]\n"
     "                          [--seconds S] [--no-force] [--json]\n"
-    "Measures the STREAM triad bandwidth, then the D3Q19 step (TRT, Guo force field,\n"
-    "moving walls) in million lattice updates per second (MLUPS) and as a fraction of the\n"
-    "triad bandwidth, counting 19 loads + 19 stores per cell (304 B double, 152 B float).\n";
+    "Measures the D3Q19 step (TRT, Guo force field, moving walls) in million lattice updates\n"
+    "per second (MLUPS) and as a fraction of the roofline: an in-place update of 19 streams of\n"
+    "the lattice's size, layout and precision, measured right before it, both counted as 19\n"
+    "loads + 19 stores per cell (304 B double, 152 B float). The STREAM triad is shown beside\n"
+    "it, counted as 24 B (STREAM) and 32 B (with write-allocate) per element.\n";
 
 }  // namespace
 
@@ -51,12 +54,12 @@ int bench_lattice_cmd(int argc, char** argv) {
   }
   if (args.help()) return 0;
 
-  // The triad is measured right before each configuration, so the ratio compares the kernel
-  // with what the memory system gives at that moment (this machine is shared and its bandwidth
-  // drifts by tens of percent over minutes).
+  // The references are measured right before each configuration, so the ratio compares the
+  // kernel with what the memory system gives at that moment (this machine is shared and its
+  // bandwidth drifts by tens of percent over minutes).
   if (!json)
-    std::printf("%6s %7s %9s %9s %10s %10s %10s %9s %11s\n", "size", "threads", "precision", "MLUPS", "B/update",
-                "GB/s", "triad GB/s", "roofline", "(mean run)");
+    std::printf("%6s %7s %9s %9s %10s %8s %10s %10s %9s %11s %9s\n", "size", "threads", "precision", "MLUPS",
+                "B/update", "GB/s", "in-place", "triad/WA", "roofline", "(mean run)", "vs triad");
   std::vector<perf::LatticeBenchResult> results;
   for (int s : sizes)
     for (const std::string& prec : precisions)
@@ -67,13 +70,14 @@ int bench_lattice_cmd(int argc, char** argv) {
         cfg.precision = prec;
         cfg.force_field = force;
         cfg.seconds = seconds;
-        const double triad = perf::stream_triad(t).bytes_per_second;
+        const perf::StreamResult triad = perf::stream_triad(t);
         const perf::LatticeBenchResult r = perf::bench_lattice(cfg, triad);
         results.push_back(r);
         if (!json)
-          std::printf("%5d^3 %7d %9s %9.1f %10.0f %10.2f %10.2f %8.1f%% %10.1f%%\n", s, t, prec.c_str(), r.mlups,
-                      r.bytes_per_update, r.bandwidth * 1e-9, triad * 1e-9, 100.0 * r.roofline_fraction,
-                      100.0 * r.roofline_fraction_mean);
+          std::printf("%5d^3 %7d %9s %9.1f %10.0f %8.2f %10.2f %5.1f/%-4.1f %8.1f%% %10.1f%% %8.1f%%\n", s, t,
+                      prec.c_str(), r.mlups, r.bytes_per_update, r.bandwidth * 1e-9, r.in_place.bytes_per_second * 1e-9,
+                      triad.bytes_per_second * 1e-9, triad.write_allocate_bytes_per_second * 1e-9,
+                      100.0 * r.roofline_fraction, 100.0 * r.roofline_fraction_mean, 100.0 * r.triad_fraction);
         std::fflush(stdout);
       }
   if (json) {
@@ -84,11 +88,14 @@ int bench_lattice_cmd(int argc, char** argv) {
           "  {\"size\": %d, \"threads\": %d, \"precision\": \"%s\", \"force_field\": %s, \"steps\": %ld, "
           "\"seconds\": %.6f, \"mlups\": %.3f, \"bytes_per_update\": %.0f, \"roofline_bytes\": %.0f, "
           "\"bandwidth_gbs\": %.4f, \"stream_triad_gbs\": %.4f, \"roofline_fraction\": %.4f, "
-          "\"mlups_mean\": %.3f, \"roofline_fraction_mean\": %.4f}%s\n",
+          "\"mlups_mean\": %.3f, \"roofline_fraction_mean\": %.4f, \"roofline_reference\": \"in_place\", "
+          "\"in_place_gbs\": %.4f, \"in_place_streams\": %d, \"in_place_elements\": %zu, "
+          "\"in_place_element_bytes\": %zu, \"stream_triad_write_allocate_gbs\": %.4f, \"triad_fraction\": %.4f}%s\n",
           r.config.size, r.config.threads, r.config.precision.c_str(), r.config.force_field ? "true" : "false",
           r.steps, r.seconds, r.mlups, r.bytes_per_update, r.roofline_bytes, r.bandwidth * 1e-9,
           r.stream_bandwidth * 1e-9, r.roofline_fraction, r.mlups_mean, r.roofline_fraction_mean,
-          k + 1 < results.size() ? "," : "");
+          r.in_place.bytes_per_second * 1e-9, r.in_place.streams, r.in_place.elements, r.in_place.element_bytes,
+          r.stream_write_allocate_bandwidth * 1e-9, r.triad_fraction, k + 1 < results.size() ? "," : "");
     }
     std::printf("]\n");
   }

@@ -10,7 +10,7 @@ namespace rbcx::perf {
 
 namespace {
 template <class T>
-LatticeBenchResult run(const LatticeBenchConfig& cfg, double stream_bw) {
+LatticeBenchResult run(const LatticeBenchConfig& cfg, const StreamResult& triad) {
   lattice::Params p;
   p.nx = p.ny = p.nz = cfg.size;
   p.tau = 0.8;
@@ -22,14 +22,17 @@ LatticeBenchResult run(const LatticeBenchConfig& cfg, double stream_bw) {
   lat.init_shear();
   if (cfg.force_field) lat.set_uniform_force(1e-6, 0.0, 0.0);
   lat.run(2);  // warm-up: page faults and both parities once
+  // The roofline with the kernel's pattern: 19 streams of the lattice's own stride and type.
+  const InPlaceResult ref = in_place_streams<T>(cfg.threads, lattice::d3q19::Q, lat.state_size() / lattice::d3q19::Q);
 
   using clock = std::chrono::steady_clock;
   long steps = 0;
   const auto t0 = clock::now();
   double elapsed = 0.0, best_pair = 1e30;
   // Pairs of steps, so even and odd sweeps are measured equally often. Each pair is one trial;
-  // the rate of the best one is compared with the triad's best trial (STREAM's own estimator),
-  // so both sides of the ratio see the machine at its least disturbed. The mean is reported too.
+  // the rate of the best one is compared with the in-place reference's best trial (STREAM's own
+  // estimator), so both sides of the ratio see the machine at its least disturbed. The mean is
+  // reported too.
   while (elapsed < cfg.seconds || steps < 4) {
     const auto a = clock::now();
     lat.run(2);
@@ -48,16 +51,19 @@ LatticeBenchResult run(const LatticeBenchConfig& cfg, double stream_bw) {
   r.bytes_per_update = static_cast<double>(lat.bytes_per_update());
   r.roofline_bytes = 2.0 * lattice::d3q19::Q * sizeof(T);
   r.bandwidth = r.mlups * 1e6 * r.roofline_bytes;
-  r.stream_bandwidth = stream_bw;
-  r.roofline_fraction = stream_bw > 0 ? r.bandwidth / stream_bw : 0.0;
-  r.roofline_fraction_mean = stream_bw > 0 ? r.mlups_mean * 1e6 * r.roofline_bytes / stream_bw : 0.0;
+  r.in_place = ref;
+  r.roofline_fraction = r.bandwidth / ref.bytes_per_second;
+  r.roofline_fraction_mean = r.mlups_mean * 1e6 * r.roofline_bytes / ref.bytes_per_second;
+  r.stream_bandwidth = triad.bytes_per_second;
+  r.stream_write_allocate_bandwidth = triad.write_allocate_bytes_per_second;
+  r.triad_fraction = triad.bytes_per_second > 0 ? r.bandwidth / triad.bytes_per_second : 0.0;
   return r;
 }
 }  // namespace
 
-LatticeBenchResult bench_lattice(const LatticeBenchConfig& cfg, double stream_bw) {
-  if (cfg.precision == "double") return run<double>(cfg, stream_bw);
-  if (cfg.precision == "float") return run<float>(cfg, stream_bw);
+LatticeBenchResult bench_lattice(const LatticeBenchConfig& cfg, const StreamResult& triad) {
+  if (cfg.precision == "double") return run<double>(cfg, triad);
+  if (cfg.precision == "float") return run<float>(cfg, triad);
   throw std::invalid_argument("bench lattice: precision must be \"double\" or \"float\", got \"" +
                               cfg.precision + "\"");
 }

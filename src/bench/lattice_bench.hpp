@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "bench/stream.hpp"
+
 namespace rbcx::perf {
 
 struct LatticeBenchConfig {
@@ -22,12 +24,20 @@ struct LatticeBenchResult {
   double bytes_per_update = 0.0;   // what this kernel moves per cell (populations + force)
   double roofline_bytes = 0.0;     // the least any D3Q19 update needs: 19 loads + 19 stores
   double bandwidth = 0.0;          // mlups * roofline_bytes, bytes/s
-  double stream_bandwidth = 0.0;   // triad bandwidth with the same thread count
-  double roofline_fraction = 0.0;  // bandwidth / stream_bandwidth (best against best)
-  double roofline_fraction_mean = 0.0;  // from mlups_mean
+  // The roofline: an in-place update of 19 streams of this lattice's precision and stride with
+  // this thread count (stream.hpp), measured in this run right before the kernel, best trial.
+  InPlaceResult in_place;
+  double roofline_fraction = 0.0;  // bandwidth / in_place.bytes_per_second (best against best)
+  double roofline_fraction_mean = 0.0;  // from mlups_mean, against the same reference
+  // The triad next to it (measured by the caller), for comparison only: STREAM's 24 B count and
+  // the 32 B one with write-allocate; triad_fraction = bandwidth / the 24 B figure.
+  double stream_bandwidth = 0.0;
+  double stream_write_allocate_bandwidth = 0.0;
+  double triad_fraction = 0.0;
 };
 
-// Runs a sheared, forced box of the given size for at least config.seconds and reports.
-LatticeBenchResult bench_lattice(const LatticeBenchConfig& config, double stream_bandwidth);
+// Runs a sheared, forced box of the given size for at least config.seconds and reports, its
+// roofline measured with the kernel's own access pattern; `triad` is shown beside it.
+LatticeBenchResult bench_lattice(const LatticeBenchConfig& config, const StreamResult& triad);
 
 }  // namespace rbcx::perf

@@ -89,21 +89,38 @@ TEST(Cli, UnstableRunStopsWithTheReasonAndKeepsTheLastGoodState) {
   fs::remove_all(dir);
 }
 
-// `rbcx bench lattice --json` is read by scripts: the fields the issue names, and the best step
-// pair can never be slower than the mean over the run.
+// `rbcx bench lattice --json` is read by scripts: the fields the issues name, and the best step
+// pair can never be slower than the mean over the run. Each row's roofline fraction is its own
+// bandwidth over an in-place reference with the row's access pattern (19 streams of the
+// lattice's stride, in the row's precision), never over a bandwidth of another pattern.
 TEST(Cli, BenchLatticeJsonCarriesTheNamedFields) {
-  const Result r = rbcx("bench lattice --sizes 16 --threads 1 --precision float --seconds 0.05 --json");
-  ASSERT_EQ(r.code, 0) << r.out;
-  for (const char* k : {"\"size\": 16", "\"threads\": 1", "\"precision\": \"float\"", "\"mlups\": ",
-                        "\"roofline_fraction\": ", "\"mlups_mean\": ", "\"roofline_fraction_mean\": "})
-    EXPECT_THAT(r.out, HasSubstr(k));
-  auto number = [&](const std::string& key) {
-    const std::size_t at = r.out.find("\"" + key + "\": ");
-    return at == std::string::npos ? -1.0 : std::stod(r.out.substr(at + key.size() + 4));
-  };
-  const double best = number("mlups"), mean = number("mlups_mean");
-  EXPECT_GT(mean, 0.0);
-  EXPECT_GE(best, mean);
+  for (const char* precision : {"float", "double"}) {
+    const Result r = rbcx(std::string("bench lattice --sizes 16 --threads 1 --precision ") + precision +
+                          " --seconds 0.05 --json");
+    ASSERT_EQ(r.code, 0) << r.out;
+    for (const char* k : {"\"size\": 16", "\"threads\": 1", "\"mlups\": ", "\"roofline_fraction\": ",
+                          "\"mlups_mean\": ", "\"roofline_fraction_mean\": ", "\"stream_triad_gbs\": ",
+                          "\"roofline_reference\": \"in_place\"", "\"in_place_streams\": 19",
+                          "\"stream_triad_write_allocate_gbs\": ", "\"triad_fraction\": "})
+      EXPECT_THAT(r.out, HasSubstr(k));
+    EXPECT_THAT(r.out, HasSubstr(std::string("\"precision\": \"") + precision + "\""));
+    auto number = [&](const std::string& key) {
+      const std::size_t at = r.out.find("\"" + key + "\": ");
+      return at == std::string::npos ? -1.0 : std::stod(r.out.substr(at + key.size() + 4));
+    };
+    const double best = number("mlups"), mean = number("mlups_mean");
+    EXPECT_GT(mean, 0.0);
+    EXPECT_GE(best, mean);
+    // The reference's pattern is the row's: its element size is the precision's, its arrays the
+    // lattice's (16^3 with a ghost cell at each end of every x-row, padded to cache lines).
+    EXPECT_EQ(number("in_place_element_bytes"), std::string(precision) == "float" ? 4.0 : 8.0);
+    EXPECT_GE(number("in_place_elements"), 18.0 * 16 * 16);
+    EXPECT_NEAR(number("roofline_fraction"), number("bandwidth_gbs") / number("in_place_gbs"),
+                1e-3 * number("roofline_fraction") + 1e-4);
+    EXPECT_NEAR(number("triad_fraction"), number("bandwidth_gbs") / number("stream_triad_gbs"),
+                1e-3 * number("triad_fraction") + 1e-4);
+    EXPECT_NEAR(number("stream_triad_write_allocate_gbs") / number("stream_triad_gbs"), 32.0 / 24.0, 1e-3);
+  }
 }
 
 TEST(Cli, BenchStepJsonNamesTheTermsAndTheMembraneShare) {
