@@ -1,5 +1,8 @@
 // `rbcx bench step`: one coupled step split into its parts, per mesh level and set of terms.
+#include <omp.h>
+
 #include <cstdio>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -12,25 +15,70 @@ namespace rbcx::app {
 namespace {
 
 const char* step_usage =
-    "usage: rbcx bench step [--levels 2,3,4,5] [--seconds S] [--json]\n"
+    "usage: rbcx bench step [--levels 2,3,4,5] [--seconds S] [--json] [--table1]\n"
     "Times one coupled step of a biconcave cell (G = 0.2) for each mesh level on its matching\n"
     "lattice (mean mesh edge = dx, box 10 R), split into membrane forces, spreading,\n"
     "interpolation, node update and lattice, for three sets of membrane terms (Skalak; with\n"
     "bending; with bending, area and volume penalties), next to the bare lattice of the same box\n"
     "(nothing but the fluid), plus one diagnostics call. \"membr/bare\" is the membrane forces'\n"
-    "time over one bare lattice step.\n";
+    "time over one bare lattice step.\n"
+    "--table1: the seed's Table 1 side by side: its four meshes (162 to 10242 nodes, Skalak, no\n"
+    "bending) on their matched lattices and on one fixed lattice (R = 8, 80^3), ms per iteration\n"
+    "beside the seed's 28, 32, 40 and 80 ms.\n";
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  return "unknown CPU";
+}
+
+// Table 1: each mesh on its matched lattice and on the fixed one; what differs is printed.
+int table1(double seconds, bool json) {
+  std::vector<perf::StepBenchResult> rs;
+  for (double radius : {0.0, perf::table1_fixed_radius})
+    for (int level = 2; level <= 5; ++level) rs.push_back(perf::bench_step(level, perf::StepTerms::skalak, seconds, radius));
+  const int threads = omp_get_max_threads();
+  if (json) {
+    std::printf("[\n");
+    for (std::size_t k = 0; k < rs.size(); ++k) {
+      const auto& r = rs[k];
+      std::printf("  {\"table1\": true, \"level\": %d, \"nodes\": %d, \"lattice\": %d, \"lattice_mode\": \"%s\", "
+                  "\"threads\": %d, \"step_ms\": %.4f, \"membrane_ms\": %.4f, \"lattice_ms\": %.4f, "
+                  "\"seed_ms\": %.1f}%s\n",
+                  r.level, r.nodes, r.n, k < 4 ? "matched" : "fixed", threads, r.step_ms, r.membrane_ms, r.lattice_ms,
+                  perf::seed_table1_ms[r.level - 2], k + 1 < rs.size() ? "," : "");
+    }
+    std::printf("]\n");
+    return 0;
+  }
+  std::printf("%6s %8s %8s %10s %10s %10s %12s\n", "nodes", "lattice", "mode", "step ms", "membr ms", "seed ms", "seed / here");
+  for (std::size_t k = 0; k < rs.size(); ++k) {
+    const auto& r = rs[k];
+    const double seed = perf::seed_table1_ms[r.level - 2];
+    std::printf("%6d %6d^3 %8s %10.3f %10.3f %10.0f %11.1fx\n", r.nodes, r.n, k < 4 ? "matched" : "fixed", r.step_ms,
+                r.membrane_ms, seed, seed / r.step_ms);
+  }
+  std::printf("seed: one Core-i7 at 2.4 GHz, its lattice and thread count not stated. here: %s, %d thread%s,\n"
+              "box 10 R, G = 0.2, Skalak C = 10, 4-point kernel, TRT, double precision.\n",
+              cpu_model().c_str(), threads, threads == 1 ? "" : "s");
+  return 0;
+}
 
 }  // namespace
 
 int bench_step_cmd(int argc, char** argv) {
   std::vector<int> levels{2, 3, 4, 5};
   double seconds = 1.0;
-  bool json = false;
+  bool json = false, seed_table = false;
   BenchArgs args(argc, argv, "step", step_usage);
   while (args.next()) {
     const std::string& arg = args.arg();
     if (arg == "--json") {
       json = true;
+    } else if (arg == "--table1") {
+      seed_table = true;
     } else if (arg == "--levels") {
       levels = int_list("--levels", args.value(), 2, 5);
     } else if (arg == "--seconds") {
@@ -40,6 +88,7 @@ int bench_step_cmd(int argc, char** argv) {
     }
   }
   if (args.help()) return 0;
+  if (seed_table) return table1(seconds, json);
   if (!json)
     std::printf("%5s %6s %5s %-7s %9s %10s %9s %9s %9s %9s %9s %9s %8s %7s\n", "level", "nodes", "box", "terms",
                 "membr ms", "membr/bare", "spread", "interp", "move", "lattice", "step ms", "bare ms", "diag ms", "others");

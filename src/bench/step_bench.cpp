@@ -30,12 +30,12 @@ const char* step_terms_name(StepTerms t) {
   return "?";
 }
 
-StepBenchResult bench_step(int level, StepTerms terms, double seconds) {
+StepBenchResult bench_step(int level, StepTerms terms, double seconds, double radius) {
   const bool bending = terms != StepTerms::skalak;
   sim::RunSetup s;
   s.flow.G = 0.2;
   s.flow.Re = 0.1;
-  s.flow.radius = 1.0 / mean_edge(level);
+  s.flow.radius = radius > 0.0 ? radius : 1.0 / mean_edge(level);
   s.flow.bending = bending ? 0.01 : 0.0;
   s.cell.level = level;
   s.C = 10.0;

@@ -24,7 +24,15 @@ struct StepBenchResult {
   double membrane_share = 0;  // membrane_ms / bare_lattice_ms (issue 3's aim: under 5%)
 };
 
-// level: 2..5; the scene defaults otherwise (biconcave, G = 0.2, matched resolution, box 10 R).
-StepBenchResult bench_step(int level, StepTerms terms, double seconds);
+// level: 2..5; the scene defaults otherwise (biconcave, G = 0.2, box 10 R). radius: R in lattice
+// spacings; 0 matches the lattice to the mesh (mean edge = dx).
+StepBenchResult bench_step(int level, StepTerms terms, double seconds, double radius = 0.0);
+
+// The seed's Table 1 (seconds per iteration, Core-i7 2.4 GHz; its lattice is not stated): 162,
+// 642, 2562 and 10242 nodes, levels 2 to 5.
+inline constexpr double seed_table1_ms[4] = {28.0, 32.0, 40.0, 80.0};
+// The fixed lattice the Table 1 comparison also runs every mesh on: R = 8 dx, 80^3 in the 10 R box
+// (the capsule validations' resolution).
+inline constexpr double table1_fixed_radius = 8.0;
 
 }  // namespace rbcx::perf

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 #include <string>
 
 using ::testing::HasSubstr;
@@ -120,6 +121,28 @@ TEST(Cli, BenchLatticeJsonCarriesTheNamedFields) {
     EXPECT_NEAR(number("triad_fraction"), number("bandwidth_gbs") / number("stream_triad_gbs"),
                 1e-3 * number("triad_fraction") + 1e-4);
     EXPECT_NEAR(number("stream_triad_write_allocate_gbs") / number("stream_triad_gbs"), 32.0 / 24.0, 1e-3);
+  }
+}
+
+// `rbcx bench step --table1`: the seed's four meshes on their matched lattices and on one fixed
+// lattice, each beside the seed's own time for that mesh.
+TEST(Cli, BenchStepTable1PutsTheSeedsTimesBesideOurs) {
+  const Result r = rbcx("bench step --table1 --seconds 0.01 --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::vector<std::string> rows;
+  std::istringstream lines(r.out);
+  for (std::string line; std::getline(lines, line);)
+    if (line.find("\"table1\": true") != std::string::npos) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 8u) << r.out;
+  const char* nodes[4] = {"162", "642", "2562", "10242"};
+  const char* seed[4] = {"28.0", "32.0", "40.0", "80.0"};
+  for (int k = 0; k < 8; ++k) {
+    EXPECT_THAT(rows[k], HasSubstr(std::string("\"nodes\": ") + nodes[k % 4] + ","));
+    EXPECT_THAT(rows[k], HasSubstr(std::string("\"seed_ms\": ") + seed[k % 4]));
+    EXPECT_THAT(rows[k], HasSubstr(k < 4 ? "\"lattice_mode\": \"matched\"" : "\"lattice_mode\": \"fixed\""));
+    if (k >= 4) {
+      EXPECT_THAT(rows[k], HasSubstr("\"lattice\": 80,"));
+    }
   }
 }
 
