@@ -45,6 +45,25 @@ inline void node_values(const double* a, const NodeOffset (&off)[4], Lanes& v) {
   v = Lanes{a[node_of(off[0])], a[node_of(off[1])], a[node_of(off[2])], a[node_of(off[3])]};
 }
 
+// Both passes walk the hinges and the triangles four at a time in vector lanes, then the rest
+// one by one (the same arithmetic), adding into the per-node sums in element order:
+// fn(Lanes{}, k) for each block of four from k, fn(0.0, k) for each of the rest.
+template <class Fn>
+void in_blocks(std::size_t count, Fn&& fn) {
+  const int n = static_cast<int>(count);
+  int k = 0;
+  for (; k + lane_count <= n; k += lane_count) fn(Lanes{}, k);
+  for (; k < n; ++k) fn(0.0, k);
+}
+
+// off[j][l] = the offset of corner j of element k0 + l.
+template <int J, int lanes>
+[[gnu::always_inline]] inline void corner_offsets(const std::vector<HelfrichBending::Corners<J>>& c, int k0,
+                                                  NodeOffset (&off)[J][lanes]) {
+  for (int j = 0; j < J; ++j)
+    for (int l = 0; l < lanes; ++l) off[j][l] = c[static_cast<std::size_t>(k0 + l)].v[j];
+}
+
 template <class V, int n>
 [[gnu::always_inline]] inline P3<V> corner(const Lanes* X, const NodeOffset (&off)[n]) {
   P3<V> p;
@@ -83,23 +102,6 @@ HelfrichBending::HelfrichBending(const Mesh& ref, double kappa, double c0) : kap
   for (const Triangle& t : ref.triangles) tri_.push_back({{node_offset(t[0]), node_offset(t[1]), node_offset(t[2])}});
 }
 
-// Both passes walk the hinges and the triangles four at a time in vector lanes, then the rest
-// one by one (the same arithmetic), adding into the per-node sums in element order.
-template <class Fn>
-void HelfrichBending::each_hinge(Fn&& fn) const {
-  const int n = static_cast<int>(hinges_.size());
-  int k = 0;
-  for (; k + lane_count <= n; k += lane_count) fn(Lanes{}, k);
-  for (; k < n; ++k) fn(0.0, k);
-}
-template <class Fn>
-void HelfrichBending::each_triangle(Fn&& fn) const {
-  const int n = static_cast<int>(tri_.size());
-  int k = 0;
-  for (; k + lane_count <= n; k += lane_count) fn(Lanes{}, k);
-  for (; k < n; ++k) fn(0.0, k);
-}
-
 double HelfrichBending::curvatures(const NodeQuads& xq) const {
   const Lanes* X = xq.data();
   const std::size_t nn = xq.size();
@@ -110,12 +112,11 @@ double HelfrichBending::curvatures(const NodeQuads& xq) const {
   theta_.resize(hinges_.size());
   // Voronoi areas: corner m's angle gives each end of its opposite edge cot(theta_m) L_m^2 / 8,
   // cot(theta_m) = D_m / S with S = |e01 x e02| the same at every corner.
-  each_triangle([&](auto zero, int k0) {
+  in_blocks(tri_.size(), [&](auto zero, int k0) {
     using V = decltype(zero);
     constexpr int lanes = sizeof(V) / sizeof(double);
     NodeOffset off[3][lanes];
-    for (int j = 0; j < 3; ++j)
-      for (int l = 0; l < lanes; ++l) off[j][l] = tri_[k0 + l].v[j];
+    corner_offsets(tri_, k0, off);
     const P3<V> p0 = corner<V>(X, off[0]), p1 = corner<V>(X, off[1]), p2 = corner<V>(X, off[2]);
     const P3<V> e01 = p1 - p0, e02 = p2 - p0, e12 = p2 - p1;
     const P3<V> n = cross(e01, e02);
@@ -131,12 +132,11 @@ double HelfrichBending::curvatures(const NodeQuads& xq) const {
     }
   });
   // Edge terms: theta and L theta / 4 into both ends' M.
-  each_hinge([&](auto zero, int k0) {
+  in_blocks(hinges_.size(), [&](auto zero, int k0) {
     using V = decltype(zero);
     constexpr int lanes = sizeof(V) / sizeof(double);
     NodeOffset off[4][lanes];
-    for (int j = 0; j < 4; ++j)
-      for (int l = 0; l < lanes; ++l) off[j][l] = hinges_[k0 + l].v[j];
+    corner_offsets(hinges_, k0, off);
     const P3<V> a = corner<V>(X, off[0]);
     const P3<V> e = corner<V>(X, off[1]) - a, c = corner<V>(X, off[2]) - a, d = corner<V>(X, off[3]) - a;
     const P3<V> n1 = cross(e, c), n2 = cross(d, e);
@@ -165,12 +165,11 @@ double HelfrichBending::add_forces(const NodeQuads& xq, NodeQuads& fq) const {
   // Through M: each edge's L theta enters M_a and M_b with weight 1/4, so dE/d(L theta) =
   // kappa (H_a + H_b - 2 H0). Gradients of L (along the edge) and theta (Bridson, Marino &
   // Fedkiw 2003: the wings along their triangle's normal, the edge ends share the rest).
-  each_hinge([&](auto zero, int k0) {
+  in_blocks(hinges_.size(), [&](auto zero, int k0) {
     using V = decltype(zero);
     constexpr int lanes = sizeof(V) / sizeof(double);
     NodeOffset off[4][lanes];
-    for (int j = 0; j < 4; ++j)
-      for (int l = 0; l < lanes; ++l) off[j][l] = hinges_[k0 + l].v[j];
+    corner_offsets(hinges_, k0, off);
     V Ha, Hb, th;
     node_values(H_.data(), off[0], Ha);
     node_values(H_.data(), off[1], Hb);
@@ -195,12 +194,11 @@ double HelfrichBending::add_forces(const NodeQuads& xq, NodeQuads& fq) const {
   // = D Q / S enters A_a and A_b with weight 1/8, and
   //   dg/du = (Q v + 2 D (u - v)) / S - (D Q / S^2) dS/du,  dS/du = (|v|^2 u - D v) / S,
   //   dg/dv = (Q u - 2 D (u - v)) / S - (D Q / S^2) dS/dv,  dS/dv = (|u|^2 v - D u) / S.
-  each_triangle([&](auto zero, int k0) {
+  in_blocks(tri_.size(), [&](auto zero, int k0) {
     using V = decltype(zero);
     constexpr int lanes = sizeof(V) / sizeof(double);
     NodeOffset off[3][lanes];
-    for (int j = 0; j < 3; ++j)
-      for (int l = 0; l < lanes; ++l) off[j][l] = tri_[k0 + l].v[j];
+    corner_offsets(tri_, k0, off);
     const P3<V> p[3] = {corner<V>(X, off[0]), corner<V>(X, off[1]), corner<V>(X, off[2])};
     V h[3];
     for (int j = 0; j < 3; ++j) node_values(h2_.data(), off[j], h[j]);

@@ -30,22 +30,19 @@ class HelfrichBending final : public Bending {
   double energy(const Points& x) const override;
   std::vector<double> mean_curvature(const Points& x) const override;
 
+  // An element's corners as offsets into the node quads: a hinge's a, b, c, d (Hinge), a
+  // triangle's three.
+  template <int J>
+  struct Corners {
+    NodeOffset v[J];
+  };
+
  private:
   // Pass 1: Voronoi areas, dihedral angles, mean curvatures of x; returns the energy.
   double curvatures(const NodeQuads& x) const;
-  template <class Fn>
-  void each_hinge(Fn&& fn) const;
-  template <class Fn>
-  void each_triangle(Fn&& fn) const;
 
-  struct HingeCorners {
-    NodeOffset v[4];  // a, b, c, d (Hinge)
-  };
-  struct TriangleCorners {
-    NodeOffset v[3];
-  };
-  std::vector<HingeCorners> hinges_;
-  std::vector<TriangleCorners> tri_;
+  std::vector<Corners<4>> hinges_;
+  std::vector<Corners<3>> tri_;
   double kappa_, H0_;
   // Scratch of the last evaluation: theta per hinge; M, A, H and H^2 - H0^2 per node.
   mutable std::vector<double> theta_, M_, A_, H_, h2_;
