@@ -13,9 +13,15 @@ Published band(double lo, double hi, const char* source) { return {0.5 * (lo + h
 std::optional<Published> published_steady_D(const std::string& shape, const std::string& law, double C,
                                             double bending, double G) {
   if (shape != "sphere") return std::nullopt;
-  if (law == "skalak" && bending == 0.0 && G <= 0.01)
-    // D = (15/4) G (2 + 3C)/(1 + 2C): reference notes 1.1 (O(G) theory; 10% at G <= 0.01).
-    return Published{3.75 * G * (2 + 3 * C) / (1 + 2 * C), 0.0, "small-deformation theory (notes 1.1)"};
+  if (law == "skalak" && G <= 0.01) {
+    // D = (5/4)(3 + g) Ca / (2 + 18 Kb + 12 g Kb), Ca = Ca_Gs = 3 G, g = Gs/Ks = 1/(1 + 2C),
+    // Kb = kappa/(Gs R^2) = 3 bending: reference notes 1.1 with Helfrich bending (O(G) theory,
+    // 10% at G <= 0.01); without bending (15/4) G (2 + 3C)/(1 + 2C).
+    const double g = 1.0 / (1.0 + 2.0 * C), Kb = 3.0 * bending;
+    return Published{1.25 * (3.0 + g) * 3.0 * G / (2.0 + 18.0 * Kb + 12.0 * g * Kb), 0.0,
+                     bending > 0.0 ? "small-deformation theory with Helfrich bending (notes 1.1)"
+                                   : "small-deformation theory (notes 1.1)"};
+  }
   if (law == "neo-hookean" && bending == 0.0 && near(G, 0.05))
     return band(0.261, 0.279, "Ramanujan & Pozrikidis 1998, Doddi & Bagchi 2008 (notes 1.2)");
   if (law == "neo-hookean" && bending == 0.0 && near(G, 0.1))

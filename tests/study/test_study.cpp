@@ -65,6 +65,10 @@ TEST(Published, SmallDeformationTheoryAndTheNeoHookeanTable) {
   ASSERT_TRUE(nh);
   EXPECT_NEAR(nh->D, 0.387, 1e-12);
   EXPECT_NEAR(nh->spread, 0.005, 1e-12);
+  // With Helfrich bending 0.0375 (Kb = 0.1125) at C = 1 the theory falls by 1/(1 + 11 Kb).
+  const auto bent = study::published_steady_D("sphere", "skalak", 1.0, 0.0375, 0.005);
+  ASSERT_TRUE(bent);
+  EXPECT_NEAR(bent->D, 6.25 * 0.005 / (1.0 + 11.0 * 0.1125), 1e-12);
   EXPECT_FALSE(study::published_steady_D("biconcave", "skalak", 10.0, 0.0, 0.2));
   EXPECT_FALSE(study::published_steady_D("sphere", "skalak", 1.0, 0.0, 0.2));  // beyond O(G) theory
 }
