@@ -13,12 +13,14 @@ namespace {
 
 // One reference per thread count, size and precision, measured once per process.
 template <class T>
-double in_place(int threads, std::size_t elements) {
-  static std::map<std::tuple<int, std::size_t>, double> cache;
-  const auto key = std::make_tuple(threads, elements);
+double in_place(int threads, const rbcx::lattice::Lattice<T>& lat, int n) {
+  static std::map<std::tuple<int, int>, double> cache;
+  const auto key = std::make_tuple(threads, n);
   auto it = cache.find(key);
   if (it == cache.end())
-    it = cache.emplace(key, rbcx::perf::in_place_streams<T>(threads, rbcx::lattice::d3q19::Q, elements).bytes_per_second)
+    it = cache.emplace(key, rbcx::perf::in_place_streams<T>(threads, lat.state_size() / rbcx::lattice::d3q19::Q,
+                                                            lat.row_pitch(), static_cast<std::size_t>(n) * n)
+                                .bytes_per_second)
              .first;
   return it->second;
 }
@@ -39,7 +41,7 @@ void BM_LatticeStep(benchmark::State& state) {
   lat.init_shear();
   lat.set_uniform_force(1e-6, 0.0, 0.0);
   lat.run(2);
-  const double roofline = in_place<T>(threads, lat.state_size() / d3q19::Q);
+  const double roofline = in_place<T>(threads, lat, n);
   for (auto _ : state) lat.run(2);
   const double updates = 2.0 * static_cast<double>(lat.cells()) * state.iterations();
   state.counters["MLUPS"] = benchmark::Counter(updates * 1e-6, benchmark::Counter::kIsRate);

@@ -22,8 +22,9 @@ LatticeBenchResult run(const LatticeBenchConfig& cfg, const StreamResult& triad)
   lat.init_shear();
   if (cfg.force_field) lat.set_uniform_force(1e-6, 0.0, 0.0);
   lat.run(2);  // warm-up: page faults and both parities once
-  // The roofline with the kernel's pattern: 19 streams of the lattice's own stride and type.
-  const InPlaceResult ref = in_place_streams<T>(cfg.threads, lattice::d3q19::Q, lat.state_size() / lattice::d3q19::Q);
+  // The roofline with the kernel's pattern: the 19 arrays of the lattice's own layout and type.
+  const InPlaceResult ref = in_place_streams<T>(cfg.threads, lat.state_size() / lattice::d3q19::Q, lat.row_pitch(),
+                                                static_cast<std::size_t>(cfg.size) * cfg.size);
 
   using clock = std::chrono::steady_clock;
   long steps = 0;

@@ -1,6 +1,7 @@
 #include "bench/stream.hpp"
 
 #include <omp.h>
+#include <sys/mman.h>
 
 #include <algorithm>
 #include <chrono>
@@ -51,21 +52,25 @@ StreamResult stream_triad(int threads, std::size_t n, int trials) {
 }
 
 template <class T>
-InPlaceResult in_place_streams(int threads, int streams, std::size_t n, int trials) {
-  auto data = aligned_array<T>(static_cast<std::size_t>(streams) * n);
-  T* base = data.get();
-  // Blocks of 1024 values (8 or 4 KiB, a few rows of x) of every stream in turn, as the sweep
-  // walks its rows through all 19 populations at once.
-  constexpr long block = 1024;
-  const long N = static_cast<long>(n), blocks = (N + block - 1) / block;
+InPlaceResult in_place_streams(int threads, std::size_t stride, std::size_t row, std::size_t rows, int trials) {
+  constexpr int Q = 19;
+  constexpr std::size_t huge = std::size_t(2) << 20;
+  const std::size_t bytes = (Q * stride * sizeof(T) + huge - 1) / huge * huge;
+  void* mem = std::aligned_alloc(huge, bytes);
+  if (!mem) throw std::bad_alloc();
+  madvise(mem, bytes, MADV_HUGEPAGE);  // as the lattice's buffers (advice only)
+  const std::unique_ptr<T[], decltype(&std::free)> data(static_cast<T*>(mem), &std::free);
+  T* const base = data.get();
+  const long R = static_cast<long>(rows), W = static_cast<long>(row);
   auto sweep = [&](T s, T c) {
 #pragma omp parallel for schedule(static) num_threads(threads)
-    for (long k = 0; k < blocks; ++k) {
-      const long i0 = k * block, i1 = std::min(N, i0 + block);
-      for (int q = 0; q < streams; ++q) {
-        T* a = base + static_cast<long>(q) * N;
+    for (long r = 0; r < R; ++r) {
+      T* __restrict p[Q];
+      for (int q = 0; q < Q; ++q) p[q] = base + static_cast<std::size_t>(q) * stride + static_cast<std::size_t>(r * W);
 #pragma GCC ivdep
-        for (long i = i0; i < i1; ++i) a[i] = s * a[i] + c;
+      for (long i = 0; i < W; ++i) {
+#pragma GCC unroll 19
+        for (int q = 0; q < Q; ++q) p[q][i] = s * p[q][i] + c;
       }
     }
   };
@@ -76,13 +81,13 @@ InPlaceResult in_place_streams(int threads, int streams, std::size_t n, int tria
     sweep(T(0.5), T(0.5));  // stays at 1: no denormals, nothing the compiler can drop
     best = std::min(best, seconds_since(t0));
   }
-  volatile T sink = base[N / 2];
+  volatile T sink = base[stride / 2];
   (void)sink;
-  const double bytes = 2.0 * sizeof(T) * static_cast<double>(streams) * static_cast<double>(n);
-  return {bytes / best, streams, n, sizeof(T), threads};
+  const double moved = 2.0 * sizeof(T) * Q * static_cast<double>(rows) * static_cast<double>(row);
+  return {moved / best, Q, stride, row, rows, sizeof(T), threads};
 }
 
-template InPlaceResult in_place_streams<double>(int, int, std::size_t, int);
-template InPlaceResult in_place_streams<float>(int, int, std::size_t, int);
+template InPlaceResult in_place_streams<double>(int, std::size_t, std::size_t, std::size_t, int);
+template InPlaceResult in_place_streams<float>(int, std::size_t, std::size_t, std::size_t, int);
 
 }  // namespace rbcx::perf

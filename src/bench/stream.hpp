@@ -3,7 +3,7 @@
 // ratio compares like with like (issue 19):
 //   triad     a[i] = b[i] + s c[i] (McCalpin's STREAM): counted as STREAM counts it, 24 bytes per
 //             element, and with the write-allocate read of a[] that a store miss costs, 32 bytes;
-//   in place  a_q[i] = s a_q[i] + c over `streams` arrays laid out as the lattice's populations:
+//   in place  a_q[i] = s a_q[i] + c over the 19 arrays of the lattice's populations, its layout:
 //             every element read once and written once, no write-allocate (the line is already
 //             in cache when it is written), 2 x element size bytes per element. This is the AA
 //             sweep's own pattern: 19 loads and 19 stores of the same lines per cell.
@@ -23,16 +23,22 @@ StreamResult stream_triad(int threads, std::size_t elements = std::size_t(1) << 
 
 // What an in-place reference measured: its pattern and the bandwidth of its best trial.
 struct InPlaceResult {
-  double bytes_per_second;     // 2 x element_bytes x streams x elements per trial, best trial
-  int streams;                 // arrays updated side by side
-  std::size_t elements;        // per array (the lattice's stride, ghosts and padding included)
+  double bytes_per_second;     // 2 x element_bytes x streams x rows x row per trial, best trial
+  int streams;                 // arrays updated side by side (19)
+  std::size_t elements;        // per array: the lattice's stride, ghosts and padding included
+  std::size_t row;             // elements per row (the lattice's row pitch)
+  std::size_t rows;            // rows per array (ny nz)
   std::size_t element_bytes;   // 8 (double) or 4 (float)
   int threads;
 };
 
-// In-place update of `streams` arrays of `elements` values of T (double or float), one block of
-// each array after the other, blocks shared among threads by a static schedule.
+// In-place update of the 19 population arrays of a lattice's layout (arrays `stride` elements
+// apart, `rows` rows of `row` elements each, allocated as the lattice allocates: 2 MiB-aligned,
+// transparent huge pages): rows shared among threads by a static schedule, and along each row
+// one loop whose body updates all 19 arrays, as the sweep loads all 19 populations of a vector
+// of cells. (One array after the other, a block at a time, measured 30-85 GB/s here depending on
+// the block: with few arrays active at once that is another pattern.)
 template <class T>
-InPlaceResult in_place_streams(int threads, int streams, std::size_t elements, int trials = 5);
+InPlaceResult in_place_streams(int threads, std::size_t stride, std::size_t row, std::size_t rows, int trials = 5);
 
 }  // namespace rbcx::perf

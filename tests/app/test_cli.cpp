@@ -115,7 +115,9 @@ TEST(Cli, BenchLatticeJsonCarriesTheNamedFields) {
     // The reference's pattern is the row's: its element size is the precision's, its arrays the
     // lattice's (16^3 with a ghost cell at each end of every x-row, padded to cache lines).
     EXPECT_EQ(number("in_place_element_bytes"), std::string(precision) == "float" ? 4.0 : 8.0);
-    EXPECT_GE(number("in_place_elements"), 18.0 * 16 * 16);
+    EXPECT_GE(number("in_place_row"), 18.0);
+    EXPECT_EQ(number("in_place_rows"), 16.0 * 16);
+    EXPECT_GE(number("in_place_elements"), number("in_place_row") * number("in_place_rows"));
     EXPECT_NEAR(number("roofline_fraction"), number("bandwidth_gbs") / number("in_place_gbs"),
                 1e-3 * number("roofline_fraction") + 1e-4);
     EXPECT_NEAR(number("triad_fraction"), number("bandwidth_gbs") / number("stream_triad_gbs"),
