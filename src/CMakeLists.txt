@@ -63,7 +63,8 @@ rbcx_target_defaults(rbcx_sim)
 # Scene files (TOML) -> validated, immutable scenes -> solver setups.
 find_package(tomlplusplus REQUIRED)
 add_library(rbcx_scene STATIC
-  scene/scene.cpp)
+  scene/scene.cpp
+  scene/validity.cpp)
 target_include_directories(rbcx_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rbcx_scene PUBLIC rbcx_sim PRIVATE tomlplusplus::tomlplusplus)
 rbcx_target_defaults(rbcx_scene)
@@ -120,14 +121,22 @@ target_include_directories(rbcx_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${IMGU
 target_link_libraries(rbcx_render PUBLIC rbcx_view PkgConfig::OSMESA ${IMGUI_LIBRARY} ${STB_LIBRARY} Threads::Threads)
 rbcx_target_defaults(rbcx_render)
 
-# Exploration and playback: solver thread, frame hand-over, command queue, the ImGui panel,
-# recordings. Knows no files beyond the recording and scene it parses.
+# Running a scene: the one run loop (cadence of outputs, watchdog, regime, observers) and the
+# solver-thread session with its command queue and frame hand-over. No GL, no files.
+add_library(rbcx_run STATIC
+  run/runner.cpp
+  run/session.cpp)
+target_include_directories(rbcx_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rbcx_run PUBLIC rbcx_scene rbcx_view Threads::Threads)
+rbcx_target_defaults(rbcx_run)
+
+# Exploration and playback: the ImGui panel drawn into frames, recordings. Knows no files beyond
+# the recording and scene it parses.
 add_library(rbcx_ui STATIC
   ui/recording.cpp
-  ui/session.cpp
   ui/panel.cpp)
 target_include_directories(rbcx_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rbcx_ui PUBLIC rbcx_scene rbcx_render Threads::Threads PRIVATE tomlplusplus::tomlplusplus)
+target_link_libraries(rbcx_ui PUBLIC rbcx_run rbcx_render Threads::Threads PRIVATE tomlplusplus::tomlplusplus)
 rbcx_target_defaults(rbcx_ui)
 
 # Measurements shared by `rbcx bench` and the Google Benchmark targets.

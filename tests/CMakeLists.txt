@@ -101,12 +101,18 @@ set(RBCX_TEST_LIBS rbcx_render rbcx_membrane)
 rbcx_test(test_render_fast fast
   render/test_render.cpp)
 
+# The run loop and the solver thread link no GL (rbcx_run alone).
+set(RBCX_TEST_LIBS rbcx_run)
+rbcx_test(test_run_fast fast
+  run/test_runner.cpp)
+rbcx_test(test_run_threads threads
+  run/test_channel.cpp
+  run/test_session.cpp)
+
 set(RBCX_TEST_LIBS rbcx_ui)
-rbcx_test(test_ui_threads threads
-  ui/test_channel.cpp
-  ui/test_session.cpp
+rbcx_test(test_ui_fast fast
   ui/test_recording.cpp)
-target_compile_definitions(test_ui_threads PRIVATE RBCX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(test_ui_fast PRIVATE RBCX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 set(RBCX_TEST_LIBS rbcx_io)
 rbcx_test(test_cli_fast fast

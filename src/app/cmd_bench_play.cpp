@@ -18,7 +18,7 @@
 #include "render/png.hpp"
 #include "render/renderer.hpp"
 #include "ui/panel.hpp"
-#include "ui/session.hpp"
+#include "run/session.hpp"
 #include "view/views.hpp"
 
 namespace rbcx::app {
@@ -38,10 +38,10 @@ const char* play_usage =
 // the priority of this (the calling) thread never changes between runs.
 double play_once(const std::string& scene, const std::vector<std::string>& sets, double t_end, double every, bool render,
                  long& steps) {
-  ui::SessionOptions o;
+  run::SessionOptions o;
   o.frame_every = every;
   o.t_end = t_end;
-  ui::Session s(scene, sets, o);
+  run::Session s(scene, sets, o);
   const std::string dir = (std::filesystem::temp_directory_path() / "rbcx_bench_play").string();
   std::string error;
   // What a long recording pays per frame is the question, so the one-off start-up (llvmpipe
@@ -50,7 +50,7 @@ double play_once(const std::string& scene, const std::vector<std::string>& sets,
   std::unique_ptr<render::Renderer> r;
   std::unique_ptr<render::AsyncPngWriter> png;
   std::unique_ptr<render::MovieWriter> movie;
-  auto draw = [&](const ui::Frame& f) {
+  auto draw = [&](const run::Frame& f) {
     view::ViewOptions vo;
     vo.width = 1280 - 362;
     vo.height = 720;
@@ -70,14 +70,14 @@ double play_once(const std::string& scene, const std::vector<std::string>& sets,
         r = std::make_unique<render::Renderer>();
         png = std::make_unique<render::AsyncPngWriter>();
         movie = std::make_unique<render::MovieWriter>(dir + "/movie.mp4", 1280, 720, 10.0);
-        ui::Frame warm;
+        run::Frame warm;
         warm.snapshot = perf::bench_snapshot();
         for (int k = 0; k < 2; ++k) movie->add(draw(warm));
         png->write(dir + "/warm.png", draw(warm));
         png->flush();
       }
       ready.set_value();
-      ui::Frame f;
+      run::Frame f;
       long k = 0;
       while (s.next(f)) {
         if (!f.error.empty()) throw std::runtime_error(f.error);

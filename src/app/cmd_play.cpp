@@ -20,7 +20,8 @@
 #include "render/renderer.hpp"
 #include "ui/panel.hpp"
 #include "ui/recording.hpp"
-#include "ui/session.hpp"
+#include "run/session.hpp"
+#include "scene/validity.hpp"
 #include "view/views.hpp"
 
 namespace rbcx::app {
@@ -101,46 +102,46 @@ int play(const std::string& path, std::string out, const std::string& preset) {
 
   // The timeline: cell changes go to the sessions (applied by the solver at their t*); view
   // changes are applied here, at the first frame at or after their t*.
-  std::vector<ui::Command> cell_changes;
+  std::vector<run::Command> cell_changes;
   for (const ui::Change& c : rec.timeline) {
-    using K = ui::Command::Kind;
+    using K = run::Command::Kind;
     if (c.G) cell_changes.push_back({K::set_G, *c.G, "", true, c.t});
     if (c.theta0_deg) cell_changes.push_back({K::set_theta0, *c.theta0_deg, "", true, c.t});
     if (c.mesh_level) cell_changes.push_back({K::set_mesh_level, static_cast<double>(*c.mesh_level), "", true, c.t});
   }
 
-  std::vector<std::unique_ptr<ui::Session>> sessions;
-  std::vector<std::vector<std::unique_ptr<RunOutput>>> outputs(static_cast<std::size_t>(n));
+  std::vector<std::unique_ptr<run::Session>> sessions;
+  std::vector<std::unique_ptr<ResultsObserver>> outputs;
   for (int k = 0; k < n; ++k) {
     std::vector<std::string> ov = rec.overrides;
     ov.insert(ov.end(), variants[k].overrides.begin(), variants[k].overrides.end());
-    ui::SessionOptions so;
+    run::SessionOptions so;
     so.frame_every = rec.every;
     so.t_end = rec.t_end;
     so.lossless = true;
     so.threads = n > 1 ? 1 : 0;
     so.timeline = cell_changes;
     if (rec.results) {
-      auto& outs = outputs[static_cast<std::size_t>(k)];
       // results.h5 (results_2.h5, ... for more variants); a restarted cell (new mesh or theta0)
       // continues in results_restart1.h5, ...
-      so.hooks.begin = [&outs, out, k](const scene::Scene& sc, const sim::Simulation& s) {
-        std::string name = k == 0 ? "results" : "results_" + std::to_string(k + 1);
-        if (!outs.empty()) name += "_restart" + std::to_string(outs.size());
-        outs.push_back(std::make_unique<RunOutput>(out + "/" + name + ".h5", sc, s));
-        outs.back()->set_deterministic(true);
-      };
-      so.hooks.sample = [&outs](const sim::Simulation& s, bool snap) { outs.back()->sample(s, snap); };
-      so.hooks.end = [&outs](const sim::Simulation& s) {
-        outs.back()->progress(s);
-        outs.back()->finish();
-      };
+      outputs.push_back(std::make_unique<ResultsObserver>(
+          [out, k](int cell) {
+            std::string name = k == 0 ? "results" : "results_" + std::to_string(k + 1);
+            if (cell > 0) name += "_restart" + std::to_string(cell);
+            return out + "/" + name + ".h5";
+          },
+          true));
+      so.observers.push_back(outputs.back().get());
     }
-    sessions.push_back(std::make_unique<ui::Session>(rec.scene_path, ov, so));
+    sessions.push_back(std::make_unique<run::Session>(rec.scene_path, ov, so));
   }
   // Every scene parsed: only now is anything written.
   fs::create_directories(out);
-  for (const std::string& w : sessions.front()->initial_scene().warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  // The same warnings as `rbcx check` gives for each cell's scene.
+  for (int k = 0; k < n; ++k)
+    for (const std::string& w : scene::warnings(sessions[static_cast<std::size_t>(k)]->initial_scene()))
+      std::fprintf(stderr, "warning: %s%s\n", n > 1 && !variants[k].label.empty() ? (variants[k].label + ": ").c_str() : "",
+                   w.c_str());
 
   const double t_end = rec.t_end > 0 ? rec.t_end : sessions.front()->initial_scene().t_end;
   const long expected = static_cast<long>(std::floor(t_end / rec.every + 1e-9)) + 1;
@@ -168,11 +169,11 @@ int play(const std::string& path, std::string out, const std::string& preset) {
   std::size_t next_change = 0;
   long frames = 0;
   std::string error;
-  std::vector<ui::Frame> fr(static_cast<std::size_t>(n));
+  std::vector<run::Frame> fr(static_cast<std::size_t>(n));
   for (bool more = true; more && !play_signal;) {
     for (int k = 0; k < n; ++k) more = sessions[k]->next(fr[static_cast<std::size_t>(k)]) && more;
     if (!more) break;
-    for (const ui::Frame& f : fr)
+    for (const run::Frame& f : fr)
       if (!f.error.empty()) error = f.error;
     if (!error.empty()) break;
     while (next_change < rec.timeline.size() && rec.timeline[next_change].t <= fr[0].t_star + 1e-9)
@@ -182,7 +183,7 @@ int play(const std::string& path, std::string out, const std::string& preset) {
     std::function<void()> widgets;
     if (n == 1) {
       view::ViewOptions o = look.options;
-      const ui::Frame& f = fr[0];
+      const run::Frame& f = fr[0];
       frame = look.view == "profile" ? view::view_profile(f.snapshot, o) : view::view_3d(f.snapshot, o);
       if (look.panel) {
         // The panel takes the right of the frame: draw the cell in the rest.
@@ -198,7 +199,7 @@ int play(const std::string& path, std::string out, const std::string& preset) {
       }
     } else {
       std::vector<view::Snapshot> shots;
-      for (const ui::Frame& f : fr) shots.push_back(f.snapshot);
+      for (const run::Frame& f : fr) shots.push_back(f.snapshot);
       frame = view::view_montage(shots, look.options, look.view != "profile");
       for (int k = 0; k < n; ++k) {
         view::Panel& p = frame.panels[static_cast<std::size_t>(k)];

@@ -21,9 +21,10 @@
 #include "render/png.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene.hpp"
+#include "scene/validity.hpp"
+#include "run/runner.hpp"
 #include "sim/regime.hpp"
 #include "sim/simulation.hpp"
-#include "sim/watchdog.hpp"
 
 namespace rbcx::app {
 
@@ -53,6 +54,95 @@ std::string clock_text(double s) {
   std::snprintf(b, sizeof b, "%02ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60);
   return b;
 }
+
+// The checkpoint: at most every checkpoint_every_seconds at a snapshot, and always at the end;
+// after a failed check, the last state the watchdog passed at a snapshot (a copy of the lattice
+// kept in memory, renewed at each snapshot).
+class Checkpointer : public run::Observer {
+ public:
+  Checkpointer(std::string path, const scene::Scene& sc, bool resumed)
+      : path_(std::move(path)), toml_(scene::to_toml(sc)), resumed_(resumed) {}
+  void begin(const run::Runner& r) override {
+    if (resumed_ && r.snapshots() > 0) keep(r);
+  }
+  void output(const run::Runner& r, const sim::Diagnostics&, bool snapshot) override {
+    // Snapshots are states worth keeping, and so is a fresh run's first.
+    if (!snapshot && r.samples() != 1) return;
+    keep(r);
+    if (std::chrono::duration<double>(clock::now() - last_).count() > checkpoint_every_seconds) {
+      write(r.simulation().state(), r.samples(), r.snapshots());
+      last_ = clock::now();
+    }
+  }
+  void end(const run::Runner& r, const run::Outcome& o) override {
+    if (o.end != run::End::failed)
+      write(r.simulation().state(), r.samples(), r.snapshots());
+    else if (good_.populations.size())
+      write(good_, good_samples_, good_snapshots_);
+  }
+
+ private:
+  using clock = std::chrono::steady_clock;
+  void keep(const run::Runner& r) {
+    good_ = r.simulation().state();
+    good_samples_ = r.samples();
+    good_snapshots_ = r.snapshots();
+  }
+  void write(const sim::State& st, long samples, long snapshots) const {
+    io::Checkpoint c;
+    c.scene_toml = toml_;
+    c.rbcx_version = RBCX_VERSION;
+    c.steps = st.steps;
+    c.t_star = st.t_star;
+    c.positions = st.X;
+    c.populations = st.populations;
+    c.samples = samples;
+    c.snapshots = snapshots;
+    io::write_checkpoint(path_, c);
+  }
+  std::string path_, toml_;
+  bool resumed_;
+  clock::time_point last_ = clock::now();
+  sim::State good_;
+  long good_samples_ = 0, good_snapshots_ = 0;
+};
+
+// The progress line: a bar on a terminal, a line per tenth of the run in a log.
+class ProgressLine : public run::Observer {
+ public:
+  ProgressLine(double t_end, long total_steps) : t_end_(t_end), total_(total_steps), tty_(isatty(STDOUT_FILENO)) {}
+  void begin(const run::Runner& r) override { steps0_ = r.simulation().steps(); }
+  void output(const run::Runner& r, const sim::Diagnostics&, bool) override {
+    const sim::Simulation& run = r.simulation();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    const double rate = (run.steps() - steps0_) / std::max(wall, 1e-9);
+    const double left = (total_ - run.steps()) / std::max(rate, 1e-9);
+    if (tty_) {
+      const int bar = static_cast<int>(30.0 * run.steps() / total_);
+      std::printf("\r  t* %7.3f / %g [%-30s] %6.0f steps/s, %s left ", run.t_star(), t_end_,
+                  std::string(static_cast<std::size_t>(std::max(bar, 0)), '#').c_str(), rate, clock_text(left).c_str());
+      std::fflush(stdout);
+    } else {
+      const int decile = static_cast<int>(10.0 * run.steps() / total_);
+      if (decile > last_decile_) {
+        last_decile_ = decile;
+        std::printf("  t* %.3f (%d%%), %.0f steps/s, %s left\n", run.t_star(), 10 * decile, rate, clock_text(left).c_str());
+        std::fflush(stdout);
+      }
+    }
+  }
+  void finish_line() const {
+    if (tty_) std::printf("\n");
+  }
+
+ private:
+  double t_end_;
+  long total_;
+  bool tty_;
+  long steps0_ = 0;
+  int last_decile_ = 0;
+  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+};
 
 }  // namespace
 
@@ -99,11 +189,13 @@ int cmd_run(int argc, char** argv) {
       throw UsageError{"run", "unknown option '" + arg + "'" + (resuming ? " (a resumed run keeps its scene and folder)" : "")};
     }
   }
-  for (const std::string& w : sc.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  // The same warnings as `rbcx check` gives for this scene.
+  for (const std::string& w : scene::warnings(sc)) std::fprintf(stderr, "warning: %s\n", w.c_str());
 
-  const sim::RunSetup setup = scene::run_setup(sc);
-  sim::Simulation run(setup);
-  const sim::LatticeUnits& u = run.units();
+  run::Runner runner(sc);
+  const sim::LatticeUnits& u = runner.simulation().units();
+  const std::string h5 = out + "/results.h5";
+  ResultsObserver results([&](int) { return h5; }, false);
   if (resuming) {
     sim::State st;
     st.steps = resume.steps;
@@ -111,130 +203,40 @@ int cmd_run(int argc, char** argv) {
     st.X = std::move(resume.positions);
     st.populations = std::move(resume.populations);
     try {
-      run.restore(st);
-    } catch (const std::invalid_argument& e) {
+      runner.resume(st, resume.samples, resume.snapshots, series_so_far(h5, resume.samples));
+      results.resume(std::make_unique<RunOutput>(h5, sc, runner.simulation(), resume.samples, resume.snapshots));
+    } catch (const std::exception& e) {
       std::fprintf(stderr, "rbcx run: cannot resume %s: %s\n", out.c_str(), e.what());
       return 1;
     }
   }
   std::filesystem::create_directories(out);
-  const std::string h5 = out + "/results.h5";
-  std::unique_ptr<RunOutput> output = resuming ? std::make_unique<RunOutput>(h5, sc, run, resume.samples, resume.snapshots)
-                                               : std::make_unique<RunOutput>(h5, sc, run);
-  RunOutput& results = *output;
-  auto checkpoint_of = [&](const sim::State& st, long samples, long snapshots) {
-    io::Checkpoint c;
-    c.scene_toml = scene::to_toml(sc);
-    c.rbcx_version = RBCX_VERSION;
-    c.steps = st.steps;
-    c.t_star = st.t_star;
-    c.positions = st.X;
-    c.populations = st.populations;
-    c.samples = samples;
-    c.snapshots = snapshots;
-    io::write_checkpoint(out + "/checkpoint.h5", c);
-  };
-  auto checkpoint = [&] { checkpoint_of(run.state(), results.samples(), results.snapshots()); };
+  Checkpointer checkpoints(out + "/checkpoint.h5", sc, resuming);
+  ProgressLine progress(sc.t_end, runner.end_steps());
+  runner.observe(results);
+  runner.observe(checkpoints);
+  runner.observe(progress);
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  const bool tty = isatty(STDOUT_FILENO);
-  const long total_steps = static_cast<long>(std::ceil(sc.t_end * u.steps_per_tstar - 1e-9));
+  const long total_steps = runner.end_steps();
   std::printf("rbcx run %s: %d^3 lattice, %d nodes, %ld steps to t* = %g -> %s\n", sc.source.c_str(), u.n,
-              run.cell().mesh.size(), total_steps, sc.t_end, h5.c_str());
+              runner.simulation().cell().mesh.size(), total_steps, sc.t_end, h5.c_str());
+  if (resuming)
+    std::printf("resuming at t* = %.4g (step %ld, %ld samples, %ld snapshots)\n", runner.simulation().t_star(),
+                runner.simulation().steps(), runner.samples(), runner.snapshots());
   std::fflush(stdout);
 
-  using clock = std::chrono::steady_clock;
-  const auto t0 = clock::now();
-  auto last_checkpoint = t0;
-  const long steps0 = run.steps();
-  // Outputs fall at multiples of output_every (and snapshots of snapshot_every), counted from
-  // t* = 0; a resumed run picks the counts up from its checkpoint.
-  long next_output = results.samples(), next_snapshot = results.snapshots();
-  if (!resuming) {
-    results.sample(run, sc.snapshot_every > 0);
-    next_output = 1;
-    next_snapshot = 1;
-  } else {
-    std::printf("resuming at t* = %.4g (step %ld, %ld samples, %ld snapshots)\n", run.t_star(), run.steps(),
-                results.samples(), results.snapshots());
-  }
-  // Steps, not the summed t*, decide where a run stands: t* adds gammadot per step and can end a
-  // rounding short of t_end after the very step that reaches it.
-  const auto steps_at = [&](double t) { return static_cast<long>(std::ceil(t * u.steps_per_tstar - 1e-9)); };
-  const long stop_steps = steps_at(until > 0 ? std::min(until, sc.t_end) : sc.t_end);
-  int last_decile = 0;
-  std::string stopped;
-  bool failed = false;
-  // The last state the watchdog passed at a snapshot, kept to be the checkpoint if a later check
-  // fails (a copy of the lattice: the memory of a second one, once per snapshot).
-  sim::State last_good;
-  long good_samples = 0, good_snapshots = 0;
-  auto keep_good = [&] {
-    last_good = run.state();
-    good_samples = results.samples();
-    good_snapshots = results.snapshots();
-  };
-  if (!resuming || results.snapshots() > 0) keep_good();
-  while (run.steps() < stop_steps) {
-    const long output_steps = steps_at(next_output * sc.output_every);
-    // Step to the next output time, watching for a signal and for a blow-up.
-    const long target = std::min(stop_steps, output_steps);
-    try {
-      while (run.steps() < target && !stop_signal) run.step();
-    } catch (const sim::Instability& e) {
-      stopped = sim::alarm_of(run, e).message();
-      failed = true;
-      break;
-    }
-    if (stop_signal) {
-      stopped = stop_signal == SIGINT ? "interrupted (Ctrl-C)" : "terminated (SIGTERM)";
-      break;
-    }
-    // The watchdog at every output: a failed check stops the run with the reason.
-    if (const auto alarm = sim::inspect(run)) {
-      stopped = alarm->message();
-      failed = true;
-      break;
-    }
-    // --until may stop between outputs: no sample there, only the checkpoint.
-    if (run.steps() < output_steps && run.steps() < total_steps) break;
-    const bool snap = sc.snapshot_every > 0 && run.t_star() >= next_snapshot * sc.snapshot_every - 1e-9;
-    results.sample(run, snap);
-    if (snap) ++next_snapshot;
-    ++next_output;
-    if (snap) keep_good();
-    if (snap && std::chrono::duration<double>(clock::now() - last_checkpoint).count() > checkpoint_every_seconds) {
-      checkpoint();
-      last_checkpoint = clock::now();
-    }
-    const double wall = std::chrono::duration<double>(clock::now() - t0).count();
-    results.progress(run);
-    const double rate = (run.steps() - steps0) / std::max(wall, 1e-9);
-    const double left = (total_steps - run.steps()) / std::max(rate, 1e-9);
-    if (tty) {
-      const int bar = static_cast<int>(30.0 * run.steps() / total_steps);
-      std::printf("\r  t* %7.3f / %g [%-30s] %6.0f steps/s, %s left ", run.t_star(), sc.t_end,
-                  std::string(static_cast<std::size_t>(bar), '#').c_str(), rate, clock_text(left).c_str());
-      std::fflush(stdout);
-    } else {
-      const int decile = static_cast<int>(10.0 * run.steps() / total_steps);
-      if (decile > last_decile) {
-        last_decile = decile;
-        std::printf("  t* %.3f (%d%%), %.0f steps/s, %s left\n", run.t_star(), 10 * decile, rate, clock_text(left).c_str());
-        std::fflush(stdout);
-      }
-    }
-  }
-  const double wall = std::chrono::duration<double>(clock::now() - t0).count();
-  results.progress(run);
-  // The state to continue from, whatever ended the run; after a failed check, the last good one.
-  if (!failed)
-    checkpoint();
-  else if (last_good.populations.size())
-    checkpoint_of(last_good, good_samples, good_snapshots);
-  const sim::Regime regime = results.finish();
-  if (failed) {
+  runner.begin();
+  const long steps0 = runner.simulation().steps();
+  const auto t0 = std::chrono::steady_clock::now();
+  run::Outcome outcome = runner.run_until(runner.steps_at(until > 0 ? std::min(until, sc.t_end) : sc.t_end), &stop_signal);
+  if (outcome.end == run::End::stopped)
+    outcome.reason = stop_signal == SIGINT ? "interrupted (Ctrl-C)" : "terminated (SIGTERM)";
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  runner.end(outcome);  // the checkpoint, the regime, the file finished
+  const sim::Simulation& run = runner.simulation();
+  if (outcome.end == run::End::failed) {
     // And a picture of the last good snapshot, to see what went wrong where.
     try {
       const io::ResultsReader r(h5);
@@ -247,21 +249,21 @@ int cmd_run(int argc, char** argv) {
       std::fprintf(stderr, "rbcx run: no final frame (%s)\n", e.what());
     }
   }
-  if (tty) std::printf("\n");
-  if (!stopped.empty()) {
-    std::fprintf(stderr, "rbcx run: %s at t* = %.4g; results so far are in %s%s\n", stopped.c_str(), run.t_star(),
+  progress.finish_line();
+  if (outcome.end == run::End::failed || outcome.end == run::End::stopped) {
+    std::fprintf(stderr, "rbcx run: %s at t* = %.4g; results so far are in %s%s\n", outcome.reason.c_str(), run.t_star(),
                  h5.c_str(), stop_signal ? "; continue with rbcx run --resume " : "");
     if (stop_signal) std::fprintf(stderr, "%s\n", out.c_str());
     return stop_signal ? 128 + stop_signal : 3;
   }
-  if (run.steps() < total_steps) {
+  if (outcome.end == run::End::until) {
     std::printf("stopped at t* = %.4g as asked (--until); continue with rbcx run --resume %s\n", run.t_star(), out.c_str());
     return 0;
   }
   std::printf("done: t* = %g in %s (%ld steps, %.0f steps/s); %ld samples, %ld snapshots\n", run.t_star(),
-              clock_text(wall).c_str(), run.steps(), (run.steps() - steps0) / std::max(wall, 1e-9), results.samples(),
-              results.snapshots());
-  std::printf("regime: %s\n", sim::describe(regime).c_str());
+              clock_text(wall).c_str(), run.steps(), (run.steps() - steps0) / std::max(wall, 1e-9), runner.samples(),
+              runner.snapshots());
+  std::printf("regime: %s\n", sim::describe(runner.regime()).c_str());
   return 0;
 }
 

@@ -22,16 +22,6 @@ RunOutput::RunOutput(const std::string& h5, const scene::Scene& sc, const sim::S
                      long snapshots)
     : h5_(h5), scene_(sc) {
   describe(sc, run);
-  // The regime at the end needs the whole series: read back what the first part wrote.
-  {
-    const std::string from = std::filesystem::exists(h5 + ".partial") ? h5 + ".partial" : h5;
-    const io::ResultsReader r(from);
-    t_ = r.series("t_star");
-    theta_ = r.series("theta_deg");
-    marker_ = r.series("marker_angle_deg");
-    D_ = r.series("D_xy");
-    for (auto* v : {&t_, &theta_, &marker_, &D_}) v->resize(std::min<std::size_t>(v->size(), static_cast<std::size_t>(samples)));
-  }
   writer_ = std::make_unique<io::ResultsWriter>(h5, samples, snapshots);
 }
 
@@ -67,12 +57,7 @@ double RunOutput::wall() const {
   return deterministic_ ? 0.0 : std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
 }
 
-void RunOutput::sample(const sim::Simulation& run, bool snapshot) {
-  const sim::Diagnostics d = run.diagnostics();
-  t_.push_back(d.t_star);
-  theta_.push_back(d.section.theta_deg);
-  marker_.push_back(d.marker_angle_deg);
-  D_.push_back(d.section.D_xy);
+void RunOutput::sample(const sim::Simulation& run, const sim::Diagnostics& d, bool snapshot) {
   io::Sample row{d.t_star, d.section.D_xy, d.section.theta_deg, d.marker_angle_deg, d.volume_rel, d.area_rel};
   row.energy_elastic = d.energy.elastic;
   row.energy_bending = d.energy.bending;
@@ -97,9 +82,8 @@ void RunOutput::sample(const sim::Simulation& run, bool snapshot) {
 
 void RunOutput::progress(const sim::Simulation& run) { writer_->progress(run.steps(), wall()); }
 
-sim::Regime RunOutput::finish() {
-  const sim::Regime regime = sim::classify(t_, theta_, marker_, D_);
-  if (finished_) return regime;
+void RunOutput::finish(const sim::Regime& regime) {
+  if (finished_) return;
   finished_ = true;
   writer_->attribute("regime", sim::name(regime.motion));
   writer_->attribute("regime_period", regime.period);
@@ -112,7 +96,33 @@ sim::Regime RunOutput::finish() {
   writer_->attribute("regime_why", regime.why);
   writer_->finish();
   io::write_xdmf(xdmf_, std::filesystem::path(h5_).filename().string(), nodes_, triangles_, io::read_snapshot_times(h5_));
-  return regime;
+}
+
+run::Series series_so_far(const std::string& h5, long samples) {
+  const std::string from = std::filesystem::exists(h5 + ".partial") ? h5 + ".partial" : h5;
+  const io::ResultsReader r(from);
+  run::Series s{r.series("t_star"), r.series("theta_deg"), r.series("marker_angle_deg"), r.series("D_xy")};
+  for (auto* v : {&s.t, &s.theta, &s.marker, &s.D})
+    v->resize(std::min<std::size_t>(v->size(), static_cast<std::size_t>(samples)));
+  return s;
+}
+
+void ResultsObserver::begin(const run::Runner& r) {
+  if (out_) return;  // resumed: the file goes on
+  out_ = std::make_unique<RunOutput>(name_(cells_++), r.scene(), r.simulation());
+  out_->set_deterministic(deterministic_);
+}
+
+void ResultsObserver::output(const run::Runner& r, const sim::Diagnostics& d, bool snapshot) {
+  out_->sample(r.simulation(), d, snapshot);
+  out_->progress(r.simulation());
+}
+
+void ResultsObserver::end(const run::Runner& r, const run::Outcome&) {
+  if (!out_) return;
+  out_->progress(r.simulation());
+  out_->finish(r.regime());
+  out_.reset();
 }
 
 }  // namespace rbcx::app

@@ -3,11 +3,13 @@
 // at the end) and results.xdmf. Shared by `rbcx run` and `rbcx play`; the solver knows nothing
 // of it.
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "io/results.hpp"
+#include "run/runner.hpp"
 #include "scene/scene.hpp"
 #include "sim/regime.hpp"
 #include "sim/simulation.hpp"
@@ -20,11 +22,12 @@ class RunOutput {
   RunOutput(const std::string& h5_path, const scene::Scene& sc, const sim::Simulation& run);
   // Continues the results of an interrupted run (rbcx run --resume) from the checkpoint's counts.
   RunOutput(const std::string& h5_path, const scene::Scene& sc, const sim::Simulation& run, long samples, long snapshots);
-  // One output row, and a snapshot when asked (with the velocity slice if the effect is on).
-  void sample(const sim::Simulation& run, bool snapshot);
+  // One output row of these diagnostics, and a snapshot when asked (with the velocity slice if
+  // the effect is on).
+  void sample(const sim::Simulation& run, const sim::Diagnostics& d, bool snapshot);
   void progress(const sim::Simulation& run);
-  // Classifies the regime, finishes the file and writes the XDMF index beside it.
-  sim::Regime finish();
+  // Writes the regime, finishes the file and writes the XDMF index beside it (once).
+  void finish(const sim::Regime& regime);
   long samples() const { return writer_->samples(); }
   long snapshots() const { return writer_->snapshots(); }
   // Wall clock from the start; `deterministic` outputs store 0 instead (recordings must give
@@ -39,8 +42,30 @@ class RunOutput {
   int nodes_ = 0, triangles_ = 0;
   bool slices_ = false, deterministic_ = false, finished_ = false;
   std::unique_ptr<io::ResultsWriter> writer_;
-  std::vector<double> t_, theta_, marker_, D_;
   std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+};
+
+// The rows an interrupted run wrote, for the regime over the whole run when it resumes: the
+// first `samples` of them (PATH.partial if the run did not finish, else PATH).
+run::Series series_so_far(const std::string& h5_path, long samples);
+
+// A results file per cell of a run: `name(k)` gives the path of the k-th (0 for the run's own,
+// 1, 2, ... after restarts). Each output is a row; the end writes the regime and finishes it.
+class ResultsObserver : public run::Observer {
+ public:
+  ResultsObserver(std::function<std::string(int)> name, bool deterministic)
+      : name_(std::move(name)), deterministic_(deterministic) {}
+  // Continues the file of an interrupted run instead of starting one.
+  void resume(std::unique_ptr<RunOutput> out) { out_ = std::move(out), cells_ = 1; }
+  void begin(const run::Runner& r) override;
+  void output(const run::Runner& r, const sim::Diagnostics& d, bool snapshot) override;
+  void end(const run::Runner& r, const run::Outcome& o) override;
+
+ private:
+  std::function<std::string(int)> name_;
+  bool deterministic_ = false;
+  int cells_ = 0;
+  std::unique_ptr<RunOutput> out_;
 };
 
 }  // namespace rbcx::app

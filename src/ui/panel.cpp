@@ -40,8 +40,8 @@ int index_of(const char* const* items, int n, const std::string& v) {
 }
 }  // namespace
 
-void draw_panel(const Frame& f, const PanelView& v, int W, int H) {
-  const scene::Scene& sc = f.scene;
+void draw_panel(const run::Frame& f, const PanelView& v, int W, int H) {
+  const scene::Scene& sc = *f.scene;
   ImGuiIO& io = ImGui::GetIO();
   if (io.Fonts->Fonts.Size > 1) ImGui::PushFont(io.Fonts->Fonts[H >= 900 ? 2 : 1]);
   const float w = std::max(260.0f, v.width_fraction * W);

@@ -5,7 +5,7 @@
 // D_xy and theta plots, regime, volume and area drift, and what the resolution costs).
 #include <string>
 
-#include "ui/session.hpp"
+#include "run/session.hpp"
 
 namespace rbcx::ui {
 
@@ -19,7 +19,7 @@ struct PanelView {
 };
 
 // Call inside an ImGui frame (Renderer::render's widgets callback).
-void draw_panel(const Frame& f, const PanelView& v, int frame_width, int frame_height);
+void draw_panel(const run::Frame& f, const PanelView& v, int frame_width, int frame_height);
 
 // "12 s", "3.4 min", "2.1 h": a duration for read-outs.
 std::string duration_text(double seconds);

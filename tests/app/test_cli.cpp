@@ -7,6 +7,8 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -55,6 +57,38 @@ TEST(Cli, CheckPrintsLatticeParametersAndWarnsWithTheKeyToChange) {
     EXPECT_EQ(r.code, 0) << G;
     EXPECT_THAT(r.out, ::testing::Not(HasSubstr("cell.bending ="))) << G;
   }
+}
+
+// `rbcx run` and `rbcx play` print the warnings `rbcx check` prints for the same scene: the same
+// lines, from one place (scene/validity.hpp).
+TEST(Cli, RunAndPlayPrintTheWarningsCheckPrints) {
+  const fs::path dir = fs::temp_directory_path() / "rbcx_cli_warnings";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // R = 3 (below the quantitative resolution) and tau = 0.52 (close to 1/2): two warnings.
+  std::ofstream(dir / "warn.toml") << "[cell]\nshape = \"sphere\"\nC = 1\nmesh_level = 2\n[flow]\nG = 0.05\n"
+                                      "[domain]\nbox = 5\nresolution = 3\ntau = 0.52\n[run]\nt_end = 0.05\n";
+  std::ofstream(dir / "rec.toml") << "description = \"warnings\"\nscene = \"warn.toml\"\n[capture]\nevery = 0.05\n"
+                                     "size = \"160x120\"\noutputs = [\"results\"]\n";
+  auto warnings = [](const std::string& out) {
+    std::set<std::string> w;
+    std::istringstream in(out);
+    for (std::string line; std::getline(in, line);)
+      if (line.rfind("warning: ", 0) == 0) w.insert(line);
+    return w;
+  };
+  const Result check = rbcx("check " + (dir / "warn.toml").string());
+  const Result run = rbcx("run " + (dir / "warn.toml").string() + " --out " + (dir / "run").string());
+  const Result play = rbcx("play " + (dir / "rec.toml").string() + " --out " + (dir / "play").string());
+  ASSERT_EQ(check.code, 0) << check.out;
+  ASSERT_EQ(run.code, 0) << run.out;
+  ASSERT_EQ(play.code, 0) << play.out;
+  const std::set<std::string> expected = warnings(check.out);
+  EXPECT_GE(expected.size(), 2u) << check.out;
+  EXPECT_THAT(check.out, HasSubstr("domain.tau = 0.52"));
+  EXPECT_EQ(warnings(run.out), expected) << run.out;
+  EXPECT_EQ(warnings(play.out), expected) << play.out;
+  fs::remove_all(dir);
 }
 
 TEST(Cli, BadSceneFailsBeforeAnySimulation) {

@@ -1,4 +1,4 @@
-#include "ui/session.hpp"
+#include "run/session.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -8,7 +8,7 @@
 #include "sim/slice.hpp"
 #include "sim/watchdog.hpp"
 
-namespace rbcx::ui {
+namespace rbcx::run {
 
 namespace {
 std::string number_text(double v) {
@@ -52,9 +52,8 @@ void Session::set_override(const std::string& key, const std::string& value) {
 }
 
 void Session::start() {
-  sim::RunSetup setup = scene::run_setup(scene_);
-  setup.threads = opt_.threads;
-  sim_ = std::make_unique<sim::Simulation>(setup);
+  runner_ = std::make_unique<Runner>(scene_, opt_.threads);
+  for (Observer* o : opt_.observers) runner_->observe(*o);
   thread_ = std::thread([this] { loop(); });
 }
 
@@ -76,16 +75,11 @@ void Session::stop() {
 // A restart: a fresh cell and fluid from the current scene. The clock keeps running unless
 // `reset_clock` (the panel's reset button).
 void Session::restart(const std::string& why, bool reset_clock) {
-  if (opt_.hooks.end) opt_.hooks.end(*sim_);
-  t_offset_ = reset_clock ? 0.0 : t_offset_ + sim_->t_star();
-  if (reset_clock) t_hist_.clear(), d_hist_.clear(), theta_hist_.clear(), marker_hist_.clear();
-  sim::RunSetup setup = scene::run_setup(scene_);
-  setup.threads = opt_.threads;
-  sim_ = std::make_unique<sim::Simulation>(setup);
-  if (opt_.hooks.begin) opt_.hooks.begin(scene_, *sim_);
-  if (opt_.hooks.sample) opt_.hooks.sample(*sim_, scene_.snapshot_every > 0);
+  const double t = runner_->simulation().t_star();
+  runner_->restart(scene_);  // throws, changing nothing, if the scene cannot be built
+  t_offset_ = reset_clock ? 0.0 : t_offset_ + t;
+  if (reset_clock) t_hist_.clear(), d_hist_.clear(), theta_hist_.clear();
   note(why);
-  restarted_ = true;
 }
 
 void Session::apply(const Command& c) {
@@ -134,16 +128,14 @@ void Session::apply(const Command& c) {
   }
   try {
     scene::Scene next = scene::load(path_, override_list());
-    sim::RunSetup setup = scene::run_setup(next);
-    setup.threads = opt_.threads;
     scene_ = next;
     if (needs_restart) {
       restart("cell restarted: " + what, false);
       return;
     }
-    sim_->retune(setup);
+    runner_->retune(scene_);
     char b[96];
-    std::snprintf(b, sizeof b, " changed live at t* = %.4g", t_offset_ + sim_->t_star());
+    std::snprintf(b, sizeof b, " changed live at t* = %.4g", t_offset_ + runner_->simulation().t_star());
     note(what + b);
   } catch (const std::exception& e) {
     // A change the scene or the solver refuses leaves everything as it was, and says why.
@@ -154,29 +146,39 @@ void Session::apply(const Command& c) {
   }
 }
 
+// Keeps a plot history at most history_points long: when full, every other point goes.
+static void thin(std::vector<float>& v) {
+  if (v.size() < history_points) return;
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < v.size(); i += 2) v[k++] = v[i];
+  v.resize(k);
+}
+
 Frame Session::make_frame(long index) {
+  const sim::Simulation& sim = runner_->simulation();
+  const scene::Scene& sc = runner_->scene();
   Frame f;
   f.index = index;
-  f.t_star = t_offset_ + sim_->t_star();
+  f.t_star = t_offset_ + sim.t_star();
   f.t_end = t_end_;
-  f.steps = sim_->steps();
-  const sim::Diagnostics d = sim_->diagnostics();
-  const sim::LatticeUnits& u = sim_->units();
-  const double c = 0.5 * (u.n - 1), R = scene_.resolution;
+  f.steps = sim.steps();
+  const sim::Diagnostics d = sim.diagnostics();
+  const sim::LatticeUnits& u = sim.units();
+  const double c = 0.5 * (u.n - 1), R = sc.resolution;
   view::Snapshot& s = f.snapshot;
   s.t_star = f.t_star;
-  s.G = scene_.G;
-  s.C = scene_.C;
+  s.G = sc.G;
+  s.C = sc.C;
   s.D_xy = d.section.D_xy;
   s.theta_deg = d.section.theta_deg;
-  s.positions = (sim_->positions().array() - c) / R;
-  s.reference = sim_->cell().mesh.nodes / R;
-  s.triangles = sim_->cell().mesh.triangles;
-  s.marker = sim::has(scene_.effects, sim::Effect::marker) ? sim_->cell().marker : -1;
-  s.box = scene_.box;
-  if (sim::has(scene_.effects, sim::Effect::flow_field)) {
+  s.positions = (sim.positions().array() - c) / R;
+  s.reference = sim.cell().mesh.nodes / R;
+  s.triangles = sim.cell().mesh.triangles;
+  s.marker = sim::has(sc.effects, sim::Effect::marker) ? sim.cell().marker : -1;
+  s.box = sc.box;
+  if (sim::has(sc.effects, sim::Effect::flow_field)) {
     // Lattice velocities to units of gammadot R, as in the results file.
-    sim::VelocitySlice v = sim_->visit_lattice([](const auto& l) { return sim::centre_slice(l); });
+    sim::VelocitySlice v = sim.visit_lattice([](const auto& l) { return sim::centre_slice(l); });
     for (double& x : v.u) x /= u.gammadot * R;
     s.flow.nx = v.nx;
     s.flow.ny = v.ny;
@@ -186,20 +188,20 @@ Frame Session::make_frame(long index) {
   }
   f.volume_rel = d.volume_rel;
   f.area_rel = d.area_rel;
+  if (t_hist_.size() >= history_points) {
+    thin(t_hist_), thin(d_hist_), thin(theta_hist_);
+  }
   t_hist_.push_back(static_cast<float>(f.t_star));
   d_hist_.push_back(static_cast<float>(d.section.D_xy));
   theta_hist_.push_back(static_cast<float>(d.section.theta_deg));
-  marker_hist_.push_back(static_cast<float>(d.marker_angle_deg));
   f.t_history = t_hist_;
   f.d_history = d_hist_;
   f.theta_history = theta_hist_;
-  const std::vector<double> t(t_hist_.begin(), t_hist_.end()), th(theta_hist_.begin(), theta_hist_.end()),
-      mk(marker_hist_.begin(), marker_hist_.end()), D(d_hist_.begin(), d_hist_.end());
-  f.regime = sim::classify(t, th, mk, D);
-  f.scene = scene_;
+  f.regime = runner_->regime();
+  f.scene = runner_->scene_ptr();
   const double cells = std::pow(static_cast<double>(u.n), 3);
   f.model_seconds_per_step = sim::default_cost_model.seconds_per_step(
-      cells, sim_->cell().mesh.size(), sim::kernel_points(coupling::width(sim_->setup().kernel)));
+      cells, sim.cell().mesh.size(), sim::kernel_points(coupling::width(sim.setup().kernel)));
   f.model_seconds_per_tstar = f.model_seconds_per_step * u.steps_per_tstar;
   f.notice = notice_;
   f.events.swap(events_);
@@ -212,53 +214,43 @@ void Session::loop() {
   std::size_t next_timeline = 0;
   long frame = 0;
   double next_frame = 0;
-  long next_output = 1, next_snapshot = 1;
-  // Outputs on the current cell's own clock (its results file starts at its t* = 0), at the same
-  // cadence as `rbcx run`.
-  auto due_outputs = [&] {
-    const double t = sim_->t_star();
-    if (t < next_output * scene_.output_every - eps) return;
-    if (const auto alarm = sim::inspect(*sim_)) throw std::runtime_error(alarm->message());
-    const bool snap = scene_.snapshot_every > 0 && t >= next_snapshot * scene_.snapshot_every - eps;
-    if (opt_.hooks.sample) opt_.hooks.sample(*sim_, snap);
-    next_snapshot += snap;
-    ++next_output;
-  };
-  auto apply_counting = [&](const Command& c) {
-    restarted_ = false;
-    apply(c);
-    if (restarted_) next_output = next_snapshot = 1;
-  };
+  Outcome outcome{End::done, ""};
   try {
-    if (opt_.hooks.begin) opt_.hooks.begin(scene_, *sim_);
-    if (opt_.hooks.sample) opt_.hooks.sample(*sim_, scene_.snapshot_every > 0);
+    runner_->begin();
     auto last_wall = clock::now();
     long last_steps = 0;
     for (;;) {
-      const double T = t_offset_ + sim_->t_star();
+      const double T = t_offset_ + runner_->simulation().t_star();
       // Timeline commands at their t*, then whatever the UI queued.
       while (next_timeline < opt_.timeline.size() && opt_.timeline[next_timeline].at_t <= T + eps)
-        apply_counting(opt_.timeline[next_timeline++]);
+        apply(opt_.timeline[next_timeline++]);
       {
         std::unique_lock<std::mutex> l(q_mutex_);
         if (paused_ && queue_.empty() && !stop_) q_cv_.wait(l, [&] { return stop_ || !queue_.empty(); });
         std::vector<Command> q;
         q.swap(queue_);
         l.unlock();
-        for (const Command& c : q) apply_counting(c);
+        for (const Command& c : q) apply(c);
       }
-      if (stop_) break;
+      if (stop_) {
+        outcome = {End::stopped, "stopped"};
+        break;
+      }
       if (paused_) continue;
-      const double now = t_offset_ + sim_->t_star();
+      const sim::Simulation& sim = runner_->simulation();
+      const double now = t_offset_ + sim.t_star();
       if (now >= next_frame - eps) {
         Frame f = make_frame(frame++);
         const auto w = clock::now();
         const double dt = std::chrono::duration<double>(w - last_wall).count();
-        f.measured_steps_per_second = dt > 0 ? (sim_->steps() - last_steps) / dt : 0;
+        f.measured_steps_per_second = dt > 0 ? (sim.steps() - last_steps) / dt : 0;
         last_wall = w;
-        last_steps = sim_->steps();
+        last_steps = sim.steps();
         f.last = now >= t_end_ - eps;
-        if (!frames_.publish(std::move(f))) break;
+        if (!frames_.publish(std::move(f))) {
+          outcome = {End::stopped, "no one watches"};
+          break;
+        }
         next_frame = std::floor(now / opt_.frame_every + eps) * opt_.frame_every + opt_.frame_every;
         if (now >= t_end_ - eps) break;
       }
@@ -268,22 +260,18 @@ void Session::loop() {
         frames_.publish(std::move(f));
         break;
       }
-      try {
-        sim_->step();
-      } catch (const sim::Instability& e) {
-        throw std::runtime_error(sim::alarm_of(*sim_, e).message());
-      }
-      if (opt_.hooks.after_step) opt_.hooks.after_step(*sim_);
-      due_outputs();
+      if (const auto alarm = runner_->step()) throw std::runtime_error(alarm->message());
+      if (opt_.after_step) opt_.after_step(runner_->simulation());
     }
   } catch (const std::exception& e) {
+    outcome = {End::failed, e.what()};
     Frame f;
     f.error = e.what();
     f.last = true;
     frames_.publish(std::move(f));
   }
-  if (opt_.hooks.end && sim_) opt_.hooks.end(*sim_);
+  if (runner_) runner_->end(outcome);
   frames_.close();
 }
 
-}  // namespace rbcx::ui
+}  // namespace rbcx::run

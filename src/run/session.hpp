@@ -1,6 +1,7 @@
 #pragma once
 // A session: one cell simulated on its own solver thread, driven by a scene (file + overrides)
-// and changed by commands. The solver thread owns the Simulation; at every frame time it
+// and changed by commands. The solver thread owns the Runner (and so the cell, the cadence of
+// outputs, the watchdog and the regime, as in `rbcx run`); at every frame time it
 // publishes a Frame (a plain copy of what drawing and the panel need) through a Channel, and the
 // renderer never touches solver state. Commands (from a UI, or a recording's timeline) are queued
 // and applied between steps; timeline commands carry their t* and are applied by the solver
@@ -13,13 +14,14 @@
 #include <thread>
 #include <vector>
 
+#include "run/channel.hpp"
+#include "run/runner.hpp"
 #include "scene/scene.hpp"
 #include "sim/regime.hpp"
 #include "sim/simulation.hpp"
-#include "ui/channel.hpp"
 #include "view/snapshot.hpp"
 
-namespace rbcx::ui {
+namespace rbcx::run {
 
 // A change to the running cell. Live: G, Re (auto when `re_auto`), bending, an effect on/off.
 // Restarting the cell: theta0, mesh level, kernel. Control: pause, resume, reset, stop.
@@ -39,9 +41,11 @@ struct Frame {
   long steps = 0;
   view::Snapshot snapshot;
   double volume_rel = 1, area_rel = 1;
+  // D and theta at frame times, for the panel's plots: at most history_points of them (older
+  // points are thinned to every other one), so a frame's copy does not grow with the run.
   std::vector<float> t_history, d_history, theta_history;
-  sim::Regime regime;
-  scene::Scene scene;             // the resolved scene now in force
+  sim::Regime regime;             // classified over the outputs so far, as the results file will be
+  std::shared_ptr<const scene::Scene> scene;  // the resolved scene now in force (shared, not copied)
   double model_seconds_per_step = 0, model_seconds_per_tstar = 0;
   double measured_steps_per_second = 0;
   std::string notice;             // the latest, e.g. "cell restarted: mesh level 3" (stays shown)
@@ -50,13 +54,7 @@ struct Frame {
   bool last = false;
 };
 
-// Per-output hook, called on the solver thread (the app writes the results file from it).
-struct OutputHooks {
-  std::function<void(const scene::Scene&, const sim::Simulation&)> begin;  // also after a restart
-  std::function<void(const sim::Simulation&, bool snapshot)> sample;
-  std::function<void(const sim::Simulation&)> end;
-  std::function<void(const sim::Simulation&)> after_step;  // optional, every step (tests)
-};
+constexpr std::size_t history_points = 2048;
 
 struct SessionOptions {
   double frame_every = 0.1;  // t* between frames
@@ -64,7 +62,10 @@ struct SessionOptions {
   bool lossless = true;
   int threads = 0;           // OpenMP threads of the lattice (0: all)
   std::vector<Command> timeline;
-  OutputHooks hooks;
+  // Told of every output on the solver thread (the app writes the results file from one); a
+  // restarted cell ends for them and begins again.
+  std::vector<Observer*> observers;
+  std::function<void(const sim::Simulation&)> after_step;  // optional, every step (tests)
 };
 
 class Session {
@@ -95,18 +96,18 @@ class Session {
   std::vector<std::pair<std::string, std::string>> overrides_;  // key, value; later ones win
   SessionOptions opt_;
   scene::Scene initial_, scene_;
-  std::unique_ptr<sim::Simulation> sim_;
+  std::unique_ptr<Runner> runner_;
   double t_offset_ = 0;  // t* of the current cell's start (restarts keep the clock running)
   double t_end_ = 0;
   std::vector<std::string> disabled_;  // effects the user turned off
-  std::vector<float> t_hist_, d_hist_, theta_hist_, marker_hist_;
+  std::vector<float> t_hist_, d_hist_, theta_hist_;
   std::string notice_;
   std::vector<std::string> events_;
   void note(const std::string& n) {
     notice_ = n;
     events_.push_back(n);
   }
-  bool paused_ = false, restarted_ = false;
+  bool paused_ = false;
   std::mutex q_mutex_;
   std::condition_variable q_cv_;
   std::vector<Command> queue_;
@@ -115,4 +116,4 @@ class Session {
   std::thread thread_;
 };
 
-}  // namespace rbcx::ui
+}  // namespace rbcx::run

@@ -8,7 +8,7 @@
 #include <deque>
 #include <mutex>
 
-namespace rbcx::ui {
+namespace rbcx::run {
 
 template <class T>
 class Channel {
@@ -59,4 +59,4 @@ class Channel {
   long dropped_ = 0;
 };
 
-}  // namespace rbcx::ui
+}  // namespace rbcx::run

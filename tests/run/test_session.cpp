@@ -9,7 +9,7 @@
 #include <unistd.h>
 
 #include "tiny_scene.hpp"
-#include "ui/session.hpp"
+#include "run/session.hpp"
 
 using namespace rbcx;
 namespace fs = std::filesystem;
@@ -20,13 +20,13 @@ fs::path temp(const char* name) { return fs::temp_directory_path() / (std::strin
 
 TEST(Session, PublishesEveryFrameInRecordingMode) {
   const std::string scene = fixtures::write_tiny_scene(temp("rbcx_session_frames"));
-  ui::SessionOptions o;
+  run::SessionOptions o;
   o.frame_every = 0.1;
   o.t_end = 0.5;
-  ui::Session s(scene, {}, o);
+  run::Session s(scene, {}, o);
   s.start();
-  std::vector<ui::Frame> frames;
-  ui::Frame f;
+  std::vector<run::Frame> frames;
+  run::Frame f;
   while (s.next(f)) {
     ASSERT_TRUE(f.error.empty()) << f.error;
     frames.push_back(f);
@@ -47,19 +47,19 @@ TEST(Session, PublishesEveryFrameInRecordingMode) {
 // wall speed doubles, from the first step that starts at t* >= 1 and not one step earlier.
 TEST(Session, TimelineGChangesTheWallSpeedFromExactlyThatStep) {
   const std::string scene = fixtures::write_tiny_scene(temp("rbcx_session_G"));
-  ui::SessionOptions o;
+  run::SessionOptions o;
   o.frame_every = 0.5;
   o.t_end = 1.2;
-  o.timeline.push_back({ui::Command::Kind::set_G, 0.002, "", true, 1.0});
+  o.timeline.push_back({run::Command::Kind::set_G, 0.002, "", true, 1.0});
   std::vector<std::pair<double, double>> steps;  // (t* at the start of the step, wall speed)
   double t_before = 0;
-  o.hooks.after_step = [&](const sim::Simulation& sim) {
+  o.after_step = [&](const sim::Simulation& sim) {
     steps.emplace_back(t_before, sim.wall_speed());
     t_before = sim.t_star();
   };
-  ui::Session s(scene, {}, o);
+  run::Session s(scene, {}, o);
   s.start();
-  ui::Frame f;
+  run::Frame f;
   std::string notice;
   while (s.next(f)) {
     ASSERT_TRUE(f.error.empty()) << f.error;
@@ -85,25 +85,25 @@ TEST(Session, TimelineGChangesTheWallSpeedFromExactlyThatStep) {
 // solver cannot take is refused with the reason and the run goes on as it was.
 TEST(Session, QueuedCommandsApplyBetweenStepsAndBadOnesAreRefused) {
   const std::string scene = fixtures::write_tiny_scene(temp("rbcx_session_cmd"));
-  ui::SessionOptions o;
+  run::SessionOptions o;
   o.frame_every = 0.05;
   o.t_end = 0.4;
-  ui::Session s(scene, {}, o);
+  run::Session s(scene, {}, o);
   s.start();
-  ui::Frame f;
+  run::Frame f;
   ASSERT_TRUE(s.next(f));
-  const double Re0 = f.scene.Re;
-  s.post({ui::Command::Kind::set_Re, 1000.0, "", false, -1});  // wall Mach far above the limit
-  s.post({ui::Command::Kind::pause, 0, "", true, -1});
-  s.post({ui::Command::Kind::resume, 0, "", true, -1});
-  s.post({ui::Command::Kind::set_effect, 0, "marker", false, -1});
+  const double Re0 = f.scene->Re;
+  s.post({run::Command::Kind::set_Re, 1000.0, "", false, -1});  // wall Mach far above the limit
+  s.post({run::Command::Kind::pause, 0, "", true, -1});
+  s.post({run::Command::Kind::resume, 0, "", true, -1});
+  s.post({run::Command::Kind::set_effect, 0, "marker", false, -1});
   std::string refused;
   bool marker_off = false;
   while (s.next(f)) {
     ASSERT_TRUE(f.error.empty()) << f.error;
     for (const std::string& e : f.events)
       if (e.rfind("refused", 0) == 0) refused = e;
-    EXPECT_DOUBLE_EQ(f.scene.Re, Re0);
+    EXPECT_DOUBLE_EQ(f.scene->Re, Re0);
     marker_off = marker_off || f.snapshot.marker < 0;
   }
   EXPECT_THAT(refused, ::testing::HasSubstr("Mach"));
@@ -113,20 +113,23 @@ TEST(Session, QueuedCommandsApplyBetweenStepsAndBadOnesAreRefused) {
 // theta0 restarts the cell (the clock runs on) and says so.
 TEST(Session, Theta0RestartsTheCell) {
   const std::string scene = fixtures::write_tiny_scene(temp("rbcx_session_restart"));
-  ui::SessionOptions o;
+  run::SessionOptions o;
   o.frame_every = 0.1;
   o.t_end = 0.3;
-  o.timeline.push_back({ui::Command::Kind::set_theta0, 30.0, "", true, 0.15});
-  int begins = 0;
-  o.hooks.begin = [&](const scene::Scene&, const sim::Simulation&) { ++begins; };
-  ui::Session s(scene, {}, o);
+  o.timeline.push_back({run::Command::Kind::set_theta0, 30.0, "", true, 0.15});
+  struct Begins : run::Observer {
+    int n = 0;
+    void begin(const run::Runner&) override { ++n; }
+  } begins_seen;
+  o.observers.push_back(&begins_seen);
+  run::Session s(scene, {}, o);
   s.start();
-  ui::Frame f;
-  std::vector<ui::Frame> fs_;
+  run::Frame f;
+  std::vector<run::Frame> fs_;
   while (s.next(f)) fs_.push_back(f);
   ASSERT_EQ(fs_.size(), 4u);
-  EXPECT_EQ(begins, 2);
+  EXPECT_EQ(begins_seen.n, 2);
   EXPECT_THAT(fs_.back().notice, ::testing::HasSubstr("cell restarted: theta0"));
-  EXPECT_DOUBLE_EQ(fs_.back().scene.theta0_deg, 30.0);
+  EXPECT_DOUBLE_EQ(fs_.back().scene->theta0_deg, 30.0);
   EXPECT_GE(fs_.back().t_star, 0.3 - 1e-9);
 }

@@ -4,9 +4,9 @@
 #include <chrono>
 #include <thread>
 
-#include "ui/channel.hpp"
+#include "run/channel.hpp"
 
-using rbcx::ui::Channel;
+using rbcx::run::Channel;
 
 // Lossless: a slow consumer still receives every item, in order.
 TEST(Channel, LosslessModeLosesNothing) {

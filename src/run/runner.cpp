@@ -1,0 +1,122 @@
+#include "run/runner.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace rbcx::run {
+
+namespace {
+// A snapshot falls at the first output at or after its time (outputs are at most a step late).
+constexpr double snapshot_slack = 1e-9;
+
+sim::RunSetup setup_of(const scene::Scene& sc, int threads) {
+  sim::RunSetup s = scene::run_setup(sc);
+  s.threads = threads;
+  return s;
+}
+}  // namespace
+
+Runner::Runner(const scene::Scene& sc, int threads)
+    : scene_(std::make_shared<const scene::Scene>(sc)),
+      threads_(threads),
+      sim_(std::make_unique<sim::Simulation>(setup_of(sc, threads))) {}
+
+void Runner::resume(const sim::State& s, long samples, long snapshots, Series so_far) {
+  sim_->restore(s);
+  next_output_ = samples;
+  next_snapshot_ = snapshots;
+  series_ = std::move(so_far);
+  // The checkpoint may have been written a little after its last output row was.
+  for (auto* v : {&series_.t, &series_.theta, &series_.marker, &series_.D})
+    v->resize(std::min<std::size_t>(v->size(), static_cast<std::size_t>(samples)));
+  resumed_ = true;
+  segment_steps_ = 0;
+  segment_t_ = 0;
+}
+
+void Runner::start_segment() {
+  segment_steps_ = sim_->steps();
+  segment_t_ = sim_->t_star();
+}
+
+long Runner::steps_at(double t) const {
+  return segment_steps_ +
+         static_cast<long>(std::ceil((t - segment_t_) * sim_->units().steps_per_tstar - 1e-9));
+}
+
+void Runner::begin() {
+  for (Observer* o : observers_) o->begin(*this);
+  if (!resumed_) output(scene_->snapshot_every > 0);
+}
+
+void Runner::output(bool snapshot) {
+  const sim::Diagnostics d = sim_->diagnostics();
+  series_.t.push_back(d.t_star);
+  series_.theta.push_back(d.section.theta_deg);
+  series_.marker.push_back(d.marker_angle_deg);
+  series_.D.push_back(d.section.D_xy);
+  ++next_output_;
+  if (snapshot) ++next_snapshot_;
+  for (Observer* o : observers_) o->output(*this, d, snapshot);
+}
+
+std::optional<sim::Alarm> Runner::step() {
+  try {
+    sim_->step();
+  } catch (const sim::Instability& e) {
+    return sim::alarm_of(*sim_, e);
+  }
+  if (sim_->steps() < steps_at(next_output_ * scene_->output_every)) return std::nullopt;
+  // The watchdog at every output: a failed check stops the run with the reason.
+  if (auto alarm = sim::inspect(*sim_)) return alarm;
+  const double every = scene_->snapshot_every;
+  output(every > 0 && sim_->t_star() >= next_snapshot_ * every - snapshot_slack);
+  return std::nullopt;
+}
+
+Outcome Runner::run_until(long stop_steps, const std::atomic<int>* stop) {
+  const long first = sim_->steps();
+  bool on_output = true;
+  while (sim_->steps() < stop_steps) {
+    if (stop && stop->load()) return {End::stopped, ""};
+    const long before = next_output_;
+    if (const auto alarm = step()) return {End::failed, alarm->message()};
+    on_output = next_output_ > before;
+  }
+  const bool at_end = sim_->steps() >= end_steps();
+  if (sim_->steps() > first && !on_output) {
+    // Stopped between outputs: check the state here too, and give t_end its row.
+    if (auto alarm = sim::inspect(*sim_)) return {End::failed, alarm->message()};
+    if (at_end) {
+      const double every = scene_->snapshot_every;
+      output(every > 0 && sim_->t_star() >= next_snapshot_ * every - snapshot_slack);
+    }
+  }
+  return {at_end ? End::done : End::until, ""};
+}
+
+void Runner::end(const Outcome& o) {
+  for (Observer* obs : observers_) obs->end(*this, o);
+}
+
+void Runner::retune(const scene::Scene& sc) {
+  sim_->retune(setup_of(sc, threads_));  // throws, and changes nothing, if it cannot
+  scene_ = std::make_shared<const scene::Scene>(sc);
+  start_segment();
+}
+
+void Runner::restart(const scene::Scene& sc) {
+  auto fresh = std::make_unique<sim::Simulation>(setup_of(sc, threads_));  // throws before anything changes
+  end({End::stopped, "restarted"});
+  sim_ = std::move(fresh);
+  scene_ = std::make_shared<const scene::Scene>(sc);
+  series_ = {};
+  next_output_ = next_snapshot_ = 0;
+  resumed_ = false;
+  start_segment();
+  begin();
+}
+
+sim::Regime Runner::regime() const { return sim::classify(series_.t, series_.theta, series_.marker, series_.D); }
+
+}  // namespace rbcx::run
