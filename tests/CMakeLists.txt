@@ -85,6 +85,7 @@ endforeach()
 set(RBCX_TEST_LIBS rbcx_scene)
 rbcx_test(test_scene_fast fast
   scene/test_scene.cpp
+  sim/test_pipeline.cpp
   sim/test_single_precision.cpp)
 target_compile_definitions(test_scene_fast PRIVATE RBCX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

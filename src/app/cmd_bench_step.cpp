@@ -9,6 +9,7 @@
 #include "app/bench_commands.hpp"
 #include "app/commands.hpp"
 #include "bench/step_bench.hpp"
+#include "scene/scene.hpp"
 
 namespace rbcx::app {
 
@@ -16,6 +17,7 @@ namespace {
 
 const char* step_usage =
     "usage: rbcx bench step [--levels 2,3,4,5] [--seconds S] [--json] [--table1]\n"
+    "       rbcx bench step --scene SCENE [--set section.key=value]... [--seconds S] [--json]\n"
     "Times one coupled step of a biconcave cell (G = 0.2) for each mesh level on its matching\n"
     "lattice (mean mesh edge = dx, box 10 R), split into membrane forces, spreading,\n"
     "interpolation, node update and lattice, for three sets of membrane terms (Skalak; with\n"
@@ -24,7 +26,41 @@ const char* step_usage =
     "time over one bare lattice step.\n"
     "--table1: the seed's Table 1 side by side: its four meshes (162 to 10242 nodes, Skalak, no\n"
     "bending) on their matched lattices and on one fixed lattice (R = 8, 80^3), ms per iteration\n"
-    "beside the seed's 28, 32, 40 and 80 ms.\n";
+    "beside the seed's 28, 32, 40 and 80 ms.\n"
+    "--scene: the step the scene compiles (its mesh, lattice and effects), stage by stage: an\n"
+    "effect that is off has no stage (turn one off with --set effects.disable=[\"bending\"]).\n"
+    "Every JSON row has \"stages\": ms per step of each stage, by name (sim/pipeline.hpp).\n";
+
+// {"name": ms, ...} of a row's stages.
+std::string stages_json(const perf::StepBenchResult& r) {
+  std::string j = "{";
+  char b[160];
+  for (const auto& [name, ms] : r.stages_ms) {
+    std::snprintf(b, sizeof b, "%s\"%s\": %.4f", j.size() > 1 ? ", " : "", name.c_str(), ms);
+    j += b;
+  }
+  return j + "}";
+}
+
+// One scene's compiled step, stage by stage.
+int scene_step(const scene::Scene& sc, double seconds, bool json) {
+  const perf::StepBenchResult r = perf::bench_setup(scene::run_setup(sc), seconds);
+  if (json) {
+    std::printf("[\n  {\"scene\": \"%s\", \"level\": %d, \"nodes\": %d, \"lattice\": %d, \"steps\": %ld, "
+                "\"threads\": %d, \"step_ms\": %.4f, \"membrane_ms\": %.4f, \"spread_ms\": %.4f, "
+                "\"interpolate_ms\": %.4f, \"move_ms\": %.4f, \"lattice_ms\": %.4f, \"stages\": %s}\n]\n",
+                sc.source.c_str(), r.level, r.nodes, r.n, r.steps, omp_get_max_threads(), r.step_ms, r.membrane_ms,
+                r.spread_ms, r.interpolate_ms, r.move_ms, r.lattice_ms, stages_json(r).c_str());
+    return 0;
+  }
+  std::printf("%s: level %d (%d nodes), %d^3 lattice, %ld steps timed\n", sc.source.c_str(), r.level, r.nodes, r.n,
+              r.steps);
+  std::printf("  %-45s %10s %7s\n", "stage", "ms/step", "share");
+  for (const auto& [name, ms] : r.stages_ms)
+    std::printf("  %-45s %10.4f %6.1f%%\n", name.c_str(), ms, 100.0 * ms / r.step_ms);
+  std::printf("  %-45s %10.4f\n", "step", r.step_ms);
+  return 0;
+}
 
 std::string cpu_model() {
   std::ifstream in("/proc/cpuinfo");
@@ -72,10 +108,16 @@ int bench_step_cmd(int argc, char** argv) {
   std::vector<int> levels{2, 3, 4, 5};
   double seconds = 1.0;
   bool json = false, seed_table = false;
+  std::string scene_path;
+  std::vector<std::string> sets;
   BenchArgs args(argc, argv, "step", step_usage);
   while (args.next()) {
     const std::string& arg = args.arg();
-    if (arg == "--json") {
+    if (arg == "--scene") {
+      scene_path = args.value();
+    } else if (arg == "--set") {
+      sets.push_back(args.value());
+    } else if (arg == "--json") {
       json = true;
     } else if (arg == "--table1") {
       seed_table = true;
@@ -89,6 +131,15 @@ int bench_step_cmd(int argc, char** argv) {
   }
   if (args.help()) return 0;
   if (seed_table) return table1(seconds, json);
+  if (!scene_path.empty()) {
+    try {
+      return scene_step(scene::load(scene_path, sets), seconds, json);
+    } catch (const scene::SceneError& e) {
+      std::fprintf(stderr, "rbcx bench step: %s\n", e.what());
+      return 1;
+    }
+  }
+  if (!sets.empty()) throw UsageError{"bench", "--set goes with --scene SCENE"};
   if (!json)
     std::printf("%5s %6s %5s %-7s %9s %10s %9s %9s %9s %9s %9s %9s %8s %7s\n", "level", "nodes", "box", "terms",
                 "membr ms", "membr/bare", "spread", "interp", "move", "lattice", "step ms", "bare ms", "diag ms", "others");
@@ -115,10 +166,11 @@ int bench_step_cmd(int argc, char** argv) {
       std::printf("  {\"level\": %d, \"nodes\": %d, \"lattice\": %d, \"bending\": %s, \"terms\": \"%s\", \"steps\": %ld, "
                   "\"membrane_ms\": %.4f, \"spread_ms\": %.4f, \"interpolate_ms\": %.4f, \"move_ms\": %.4f, "
                   "\"lattice_ms\": %.4f, \"step_ms\": %.4f, \"bare_lattice_ms\": %.4f, \"diagnostics_ms\": %.4f, "
-                  "\"non_lattice_fraction\": %.4f, \"membrane_share\": %.4f}%s\n",
+                  "\"non_lattice_fraction\": %.4f, \"membrane_share\": %.4f, \"stages\": %s}%s\n",
                   r.level, r.nodes, r.n, r.bending() ? "true" : "false", perf::step_terms_name(r.terms), r.steps,
                   r.membrane_ms, r.spread_ms, r.interpolate_ms, r.move_ms, r.lattice_ms, r.step_ms, r.bare_lattice_ms,
-                  r.diagnostics_ms, r.non_lattice_fraction, r.membrane_share, k + 1 < rs.size() ? "," : "");
+                  r.diagnostics_ms, r.non_lattice_fraction, r.membrane_share, stages_json(r).c_str(),
+                  k + 1 < rs.size() ? "," : "");
     }
     std::printf("]\n");
   }

@@ -110,6 +110,18 @@ int play(const std::string& path, std::string out, const std::string& preset) {
     if (c.mesh_level) cell_changes.push_back({K::set_mesh_level, static_cast<double>(*c.mesh_level), "", true, c.t});
   }
 
+  // Frames need velocity slices only if some view shows streamlines: the look at the first frame
+  // (after the timeline's t* = 0 entries) or any later change to a streamline mode.
+  bool frame_slices = false;
+  {
+    Look l;
+    for (const ui::Change& c : rec.timeline)
+      if (c.t <= 0) apply_look(c, l);
+    frame_slices = l.options.flow != view::Flow::off;
+    for (const ui::Change& c : rec.timeline)
+      if (c.t > 0 && c.flow && view::parse_flow(*c.flow) != view::Flow::off) frame_slices = true;
+  }
+
   std::vector<std::unique_ptr<run::Session>> sessions;
   std::vector<std::unique_ptr<ResultsObserver>> outputs;
   for (int k = 0; k < n; ++k) {
@@ -121,6 +133,7 @@ int play(const std::string& path, std::string out, const std::string& preset) {
     so.lossless = true;
     so.threads = n > 1 ? 1 : 0;
     so.timeline = cell_changes;
+    so.frame_slices = frame_slices;
     if (rec.results) {
       // results.h5 (results_2.h5, ... for more variants); a restarted cell (new mesh or theta0)
       // continues in results_restart1.h5, ...
@@ -228,6 +241,11 @@ int play(const std::string& path, std::string out, const std::string& preset) {
   if (movie) movie->finish();
   std::printf("done: %ld frames%s%s%s\n", frames, rec.frames ? ", frames/" : "", rec.movie ? ", movie.mp4" : "",
               rec.results ? ", results.h5" : "");
+  // What the views and outputs asked for: slices for streamlines in frames, and in snapshots.
+  long slices_frames = 0, slices_results = 0;
+  for (const auto& s : sessions) slices_frames += s->frame_slices();
+  for (const auto& o : outputs) slices_results += o->slices();
+  std::printf("velocity slices: %ld for frames, %ld for results snapshots\n", slices_frames, slices_results);
   // The figures, drawn from the results files just written (the first file of each variant).
   if (!rec.figures.empty()) {
     std::vector<std::unique_ptr<io::ResultsReader>> files;

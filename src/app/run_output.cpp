@@ -74,6 +74,7 @@ void RunOutput::sample(const sim::Simulation& run, const sim::Diagnostics& d, bo
     writer_->snapshot(d.t_star, x);
     return;
   }
+  ++slices_written_;
   // Lattice velocities to units of gammadot R: the edge where units change.
   sim::VelocitySlice v = run.visit_lattice([](const auto& l) { return sim::centre_slice(l); });
   for (double& c : v.u) c /= run.units().gammadot * R;
@@ -122,6 +123,7 @@ void ResultsObserver::end(const run::Runner& r, const run::Outcome&) {
   if (!out_) return;
   out_->progress(r.simulation());
   out_->finish(r.regime());
+  slices_ += out_->slices();
   out_.reset();
 }
 

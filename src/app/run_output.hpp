@@ -30,6 +30,7 @@ class RunOutput {
   void finish(const sim::Regime& regime);
   long samples() const { return writer_->samples(); }
   long snapshots() const { return writer_->snapshots(); }
+  long slices() const { return slices_written_; }  // velocity slices computed for snapshots
   // Wall clock from the start; `deterministic` outputs store 0 instead (recordings must give
   // identical files on any machine).
   void set_deterministic(bool d) { deterministic_ = d; }
@@ -41,6 +42,7 @@ class RunOutput {
   scene::Scene scene_;
   int nodes_ = 0, triangles_ = 0;
   bool slices_ = false, deterministic_ = false, finished_ = false;
+  long slices_written_ = 0;
   std::unique_ptr<io::ResultsWriter> writer_;
   std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
 };
@@ -60,8 +62,10 @@ class ResultsObserver : public run::Observer {
   void begin(const run::Runner& r) override;
   void output(const run::Runner& r, const sim::Diagnostics& d, bool snapshot) override;
   void end(const run::Runner& r, const run::Outcome& o) override;
+  long slices() const { return slices_ + (out_ ? out_->slices() : 0); }  // over every cell's file
 
  private:
+  long slices_ = 0;
   std::function<std::string(int)> name_;
   bool deterministic_ = false;
   int cells_ = 0;

@@ -44,21 +44,29 @@ StepBenchResult bench_step(int level, StepTerms terms, double seconds, double ra
     s.area_modulus = 34.0;
     s.volume_modulus = 34.0;
   }
+  StepBenchResult r = bench_setup(s, seconds);
+  r.terms = terms;
+  return r;
+}
+
+StepBenchResult bench_setup(const sim::RunSetup& s, double seconds) {
   sim::Simulation run(s);
   run.run(2);
   const sim::StepTimes before = run.times();
+  const std::vector<sim::Stage> stages0 = run.stages();
   const long s0 = run.steps();
   const auto t0 = clock::now();
   while (since(t0) < seconds || run.steps() - s0 < 4) run.step();
   const long steps = run.steps() - s0;
   const sim::StepTimes& t = run.times();
   StepBenchResult r;
-  r.level = level;
+  r.level = s.cell.level;
   r.nodes = run.cell().mesh.size();
   r.n = run.units().n;
-  r.terms = terms;
   r.steps = steps;
   const double k = 1e3 / static_cast<double>(steps);
+  for (std::size_t i = 0; i < run.stages().size(); ++i)
+    r.stages_ms.emplace_back(run.stages()[i].name, (run.stages()[i].seconds - stages0[i].seconds) * k);
   r.membrane_ms = (t.membrane - before.membrane) * k;
   r.spread_ms = (t.spread - before.spread) * k;
   r.interpolate_ms = (t.interpolate - before.interpolate) * k;
@@ -75,7 +83,7 @@ StepBenchResult bench_step(int level, StepTerms terms, double seconds, double ra
   p.nx = p.ny = p.nz = r.n;
   p.tau = run.units().tau;
   p.collision = lattice::Collision::trt;
-  p.wall_speed = run.units().wall_speed;
+  p.wall_speed = s.shear ? run.units().wall_speed : 0.0;
   lattice::Lattice<double> bare(p);
   bare.init_shear();
   bare.run(2);

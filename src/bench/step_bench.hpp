@@ -2,7 +2,10 @@
 // Time of one coupled step, split into its parts, for the mesh levels with their matching
 // lattices (the seed's Table 1, extended), against the bare lattice of the same box.
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "sim/simulation.hpp"
 
 namespace rbcx::perf {
 
@@ -22,11 +25,15 @@ struct StepBenchResult {
   double bare_lattice_ms = 0; // the same box with nothing but the fluid
   double non_lattice_fraction = 0;
   double membrane_share = 0;  // membrane_ms / bare_lattice_ms (issue 3's aim: under 5%)
+  // ms per step of each stage of the compiled step, by name, in step order (sim/pipeline.hpp).
+  std::vector<std::pair<std::string, double>> stages_ms;
 };
 
 // level: 2..5; the scene defaults otherwise (biconcave, G = 0.2, box 10 R). radius: R in lattice
 // spacings; 0 matches the lattice to the mesh (mean edge = dx).
 StepBenchResult bench_step(int level, StepTerms terms, double seconds, double radius = 0.0);
+// The same for any setup (a scene's, `rbcx bench step --scene`): its own stages and terms.
+StepBenchResult bench_setup(const sim::RunSetup& setup, double seconds);
 
 // The seed's Table 1 (seconds per iteration, Core-i7 2.4 GHz; its lattice is not stated): 162,
 // 642, 2562 and 10242 nodes, levels 2 to 5.

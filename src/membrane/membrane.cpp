@@ -28,6 +28,22 @@ EnergyBudget Membrane::forces(const Points& x, Points& f) const {
   });
 }
 
+void Membrane::begin_forces(const Points& x) const {
+  to_quads(x, xq_);
+  fq_.assign(xq_.size(), Lanes{});
+}
+
+TriangleEnergies Membrane::add_triangle_terms() const {
+  return triangles_ ? triangles_->add_forces(xq_, fq_) : TriangleEnergies{};
+}
+
+double Membrane::add_bending() const { return bending_ ? bending_->add_forces(xq_, fq_) : 0.0; }
+
+void Membrane::finish_forces(Points& f) const {
+  f.setZero(3, static_cast<Eigen::Index>(xq_.size()));
+  add_quads(fq_, f);
+}
+
 EnergyBudget Membrane::energy(const Points& x) const {
   EnergyBudget e;
   if (elastic_) e.elastic = elastic_->energy(x);

@@ -38,6 +38,15 @@ class Membrane {
   EnergyBudget forces(const Points& x, Points& f) const;
   EnergyBudget energy(const Points& x) const;
 
+  // The same forces in stages, for a step that times its terms one by one (sim/simulation.hpp):
+  // begin_forces, then add_triangle_terms and add_bending (each if its terms are present), then
+  // finish_forces, which overwrites f. Bit for bit what forces() gives.
+  void begin_forces(const Points& x) const;
+  TriangleEnergies add_triangle_terms() const;
+  double add_bending() const;
+  void finish_forces(Points& f) const;
+  bool has_triangle_terms() const { return triangles_.has_value(); }
+
   const Elasticity* elasticity() const { return elastic_ ? &*elastic_ : nullptr; }
   const Bending* bending() const { return bending_.get(); }
   bool has_area_penalty() const { return area_.has_value(); }

@@ -176,7 +176,8 @@ Frame Session::make_frame(long index) {
   s.triangles = sim.cell().mesh.triangles;
   s.marker = sim::has(sc.effects, sim::Effect::marker) ? sim.cell().marker : -1;
   s.box = sc.box;
-  if (sim::has(sc.effects, sim::Effect::flow_field)) {
+  if (opt_.frame_slices && sim::has(sc.effects, sim::Effect::flow_field)) {
+    ++slices_;
     // Lattice velocities to units of gammadot R, as in the results file.
     sim::VelocitySlice v = sim.visit_lattice([](const auto& l) { return sim::centre_slice(l); });
     for (double& x : v.u) x /= u.gammadot * R;

@@ -61,6 +61,9 @@ struct SessionOptions {
   double t_end = 0;          // 0: the scene's run.t_end
   bool lossless = true;
   int threads = 0;           // OpenMP threads of the lattice (0: all)
+  // Whether frames carry the shear-plane velocity slice (for streamlines): only when a view
+  // shows them, so a recording without streamline views computes none for its frames.
+  bool frame_slices = true;
   std::vector<Command> timeline;
   // Told of every output on the solver thread (the app writes the results file from one); a
   // restarted cell ends for them and begins again.
@@ -81,6 +84,7 @@ class Session {
   bool next(Frame& f) { return frames_.take(f); }
   void stop();
   long dropped_frames() const { return frames_.dropped(); }
+  long frame_slices() const { return slices_; }  // velocity slices computed for frames so far
   const scene::Scene& initial_scene() const { return initial_; }
 
  private:
@@ -112,6 +116,7 @@ class Session {
   std::condition_variable q_cv_;
   std::vector<Command> queue_;
   std::atomic<bool> stop_{false};
+  std::atomic<long> slices_{0};
   Channel<Frame> frames_;
   std::thread thread_;
 };

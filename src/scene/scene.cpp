@@ -224,14 +224,6 @@ Scene parse(const std::string& text, const std::string& source, const std::vecto
     const membrane::Cell cell = membrane::make_cell(c);
     s.resolution = 1.0 / membrane::quality(cell.mesh.nodes, cell.mesh.triangles).mean_edge;
   }
-  // "auto" Re: the largest Re up to the ceiling whose explicit membrane coupling stays within
-  // the bound Es dt / (mu dx) = Re nu / (G R) <= max_membrane_stability (a global area penalty
-  // stiffens it, sim::area_stiffness).
-  const double nu = (s.tau - 0.5) / 3.0;
-  if (s.Re_auto)
-    s.Re = std::min(re_auto_ceiling, max_membrane_stability * s.G * s.resolution / nu /
-                                         sim::area_stiffness(sim::breathing_modulus(s.area_modulus, s.volume_modulus), s.resolution));
-
   // Effects: derived from the content, then masked.
   using sim::Effect;
   sim::set(s.effects, Effect::shear);
@@ -244,25 +236,21 @@ Scene parse(const std::string& text, const std::string& source, const std::vecto
   sim::set(s.effects, Effect::flow_field, s.snapshot_every > 0.0);
   for (const std::string& d : s.disable) {
     const Effect e = *sim::parse_effect(d);
-    if (e == Effect::bending && s.bending > 0.0)
-      throw SceneError(s.source + ": cell.bending = " + std::to_string(s.bending) +
-                       " needs the effect \"bending\", which effects.disable turns off: set cell.bending = 0 or "
-                       "remove \"bending\" from effects.disable");
-    if (e == Effect::area_constraint && s.area_modulus > 0.0)
-      throw SceneError(s.source + ": cell.area_modulus = " + std::to_string(s.area_modulus) +
-                       " needs the effect \"area_constraint\", which effects.disable turns off: set "
-                       "cell.area_modulus = 0 or remove \"area_constraint\" from effects.disable");
-    if (e == Effect::volume_constraint && s.volume_modulus > 0.0)
-      throw SceneError(s.source + ": cell.volume_modulus = " + std::to_string(s.volume_modulus) +
-                       " needs the effect \"volume_constraint\", which effects.disable turns off: set "
-                       "cell.volume_modulus = 0 or remove \"volume_constraint\" from effects.disable");
-    if (e == Effect::shear)
-      throw SceneError(s.source + ": flow.G = " + std::to_string(s.G) +
-                       " needs the effect \"shear\", which effects.disable turns off; remove it from effects.disable");
+    // The user's mask wins: a disabled effect is not computed whatever its modulus says.
     if (!sim::has(s.effects, e))
       s.warnings.push_back("effects.disable lists \"" + d + "\", which this scene does not use anyway");
     sim::set(s.effects, e, false);
   }
+  // "auto" Re: the largest Re up to the ceiling whose explicit membrane coupling stays within
+  // the bound Es dt / (mu dx) = Re nu / (G R) <= max_membrane_stability (a global area penalty
+  // stiffens it, sim::area_stiffness; only the penalties that are on count).
+  const double area = sim::has(s.effects, sim::Effect::area_constraint) ? s.area_modulus : 0.0;
+  const double volume = sim::has(s.effects, sim::Effect::volume_constraint) ? s.volume_modulus : 0.0;
+  const double nu = (s.tau - 0.5) / 3.0;
+  if (s.Re_auto)
+    s.Re = std::min(re_auto_ceiling, max_membrane_stability * s.G * s.resolution / nu /
+                                         sim::area_stiffness(sim::breathing_modulus(area, volume), s.resolution));
+
   return s;
 }
 
@@ -326,6 +314,9 @@ sim::RunSetup run_setup(const Scene& s) {
   r.volume_modulus = sim::has(s.effects, sim::Effect::volume_constraint) ? s.volume_modulus : 0.0;
   r.flow.breathing_modulus = sim::breathing_modulus(r.area_modulus, r.volume_modulus);  // coupling stability
   r.elastic = sim::has(s.effects, sim::Effect::elasticity);
+  // Without shear the walls rest and the fluid starts still (a cell relaxing); G keeps setting
+  // the membrane modulus through the reference shear rate, which t* still counts.
+  r.shear = sim::has(s.effects, sim::Effect::shear);
   r.kernel = coupling::parse_kernel(s.kernel);
   r.collision = s.collision == "bgk" ? lattice::Collision::bgk : lattice::Collision::trt;
   r.single = s.precision == "single";

@@ -39,7 +39,7 @@ lattice::Params lattice_params(const RunSetup& s, const LatticeUnits& u) {
   p.nx = p.ny = p.nz = u.n;
   p.tau = u.tau;
   p.collision = s.collision;
-  p.wall_speed = u.wall_speed;
+  p.wall_speed = s.shear ? u.wall_speed : 0.0;  // shear off: walls at rest, the fluid still
   p.force_field = true;
   p.threads = s.threads;
   return p;
@@ -68,6 +68,45 @@ Simulation::Simulation(const RunSetup& s)
   X_ = cell_.mesh.nodes.colwise() + Eigen::Vector3d(c, c + s.y0, c);
   V0_ = membrane::volume(cell_.mesh.nodes, cell_.mesh.triangles);
   A0_ = membrane::area(cell_.mesh.nodes, cell_.mesh.triangles);
+  F_.setZero(3, X_.cols());  // stays zero when no membrane term is on
+  compile();
+}
+
+EffectSet Simulation::effects() const {
+  EffectSet e;
+  set(e, Effect::shear, setup_.shear);
+  set(e, Effect::elasticity, membrane_.elasticity() != nullptr);
+  set(e, Effect::bending, membrane_.bending() != nullptr);
+  set(e, Effect::area_constraint, membrane_.has_area_penalty());
+  set(e, Effect::volume_constraint, membrane_.has_volume_penalty());
+  return e;
+}
+
+// The stage list from the effects; a stage kept across a live change keeps its time.
+void Simulation::compile() {
+  std::vector<Stage> next = compile_stages(effects());
+  for (Stage& n : next)
+    for (const Stage& o : stages_)
+      if (o.name == n.name) n.seconds = o.seconds;
+  stages_ = std::move(next);
+  first_force_stage_triangles_ = membrane_.has_triangle_terms();
+  last_force_stage_ = membrane_.bending() ? StageKind::bending
+                      : membrane_.has_triangle_terms() ? StageKind::triangle_terms
+                                                       : StageKind::spread;
+  if (last_force_stage_ == StageKind::spread) F_.setZero(3, X_.cols());  // no term: no force
+}
+
+StepTimes Simulation::times() const {
+  StepTimes t;
+  for (const Stage& s : stages_) switch (s.kind) {
+      case StageKind::triangle_terms:
+      case StageKind::bending: t.membrane += s.seconds; break;
+      case StageKind::spread: t.spread += s.seconds; break;
+      case StageKind::lattice: t.lattice += s.seconds; break;
+      case StageKind::interpolate: t.interpolate += s.seconds; break;
+      case StageKind::move: t.move += s.seconds; break;
+    }
+  return t;
 }
 
 template <class F>
@@ -80,37 +119,52 @@ void Simulation::visit_coupling(F&& f) {
       lat_);
 }
 
+// One stage of the step. The membrane's stages work on the nodes as quads: the first converts
+// them, the last writes the forces F_ (membrane.hpp), so the staged forces are those of
+// Membrane::forces bit for bit.
+void Simulation::run_stage(StageKind k) {
+  switch (k) {
+    case StageKind::triangle_terms:
+      membrane_.begin_forces(X_);
+      membrane_.add_triangle_terms();
+      if (last_force_stage_ == k) membrane_.finish_forces(F_);
+      break;
+    case StageKind::bending:
+      if (!first_force_stage_triangles_) membrane_.begin_forces(X_);
+      membrane_.add_bending();
+      membrane_.finish_forces(F_);
+      break;
+    case StageKind::spread:
+      visit_coupling([&](auto& lat, auto& spreader) { spreader.spread(X_, F_, lat); });
+      break;
+    case StageKind::lattice:
+      // The lattice step keeps the velocity its collisions used in the force's rows: the Guo
+      // velocity of the state before the step, with the force just spread (reference notes
+      // 6.6, step 3). Interpolating it after the step moves the nodes exactly as interpolating
+      // before would, without reading the populations of the membrane's cells a second time.
+      std::visit([](auto& l) { l.step(); }, lat_);
+      t_star_ += units_.gammadot;
+      break;
+    case StageKind::interpolate: {
+      visit_coupling([&](const auto& lat, const auto& spreader) { coupling::interpolate_kept(lat, spreader, U_); });
+      // A node faster than a lattice spacing per step (or not finite) means the explicit
+      // coupling has blown up; stop before the nodes move.
+      Eigen::Index worst = 0;
+      const double umax = U_.cols() ? U_.colwise().lpNorm<Eigen::Infinity>().maxCoeff(&worst) : 0.0;
+      if (!(umax <= 1.0)) throw Instability(steps() - 1, static_cast<int>(worst), umax);  // the step just run
+      break;
+    }
+    case StageKind::move: X_ += U_; break;
+  }
+}
+
 void Simulation::step() {
   using clock = std::chrono::steady_clock;
-  auto seconds = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
-  const auto t0 = clock::now();
-  // The reference shape is centred at the origin; the membrane law only sees differences, so
-  // the positions can be passed as they are.
-  membrane_.forces(X_, F_);
-  const auto t1 = clock::now();
-  visit_coupling([&](auto& lat, auto& spreader) { spreader.spread(X_, F_, lat); });
-  const auto t2 = clock::now();
-  // The lattice step keeps the velocity its collisions used in the force's rows: the Guo
-  // velocity of the state before the step, with the force just spread (reference notes 6.6,
-  // step 3). Interpolating it after the step moves the nodes exactly as interpolating before
-  // would, without reading the populations of the membrane's cells a second time.
-  std::visit([](auto& l) { l.step(); }, lat_);
-  t_star_ += units_.gammadot;
-  const auto t3 = clock::now();
-  visit_coupling([&](const auto& lat, const auto& spreader) { coupling::interpolate_kept(lat, spreader, U_); });
-  // A node faster than a lattice spacing per step (or not finite) means the explicit coupling
-  // has blown up; stop before the nodes move.
-  Eigen::Index worst = 0;
-  const double umax = U_.cols() ? U_.colwise().lpNorm<Eigen::Infinity>().maxCoeff(&worst) : 0.0;
-  if (!(umax <= 1.0)) throw Instability(steps() - 1, static_cast<int>(worst), umax);  // the step just run
-  const auto t4 = clock::now();
-  X_ += U_;
-  const auto t5 = clock::now();
-  times_.membrane += seconds(t0, t1);
-  times_.spread += seconds(t1, t2);
-  times_.lattice += seconds(t2, t3);
-  times_.interpolate += seconds(t3, t4);
-  times_.move += seconds(t4, t5);
+  for (Stage& s : stages_) {
+    const auto t0 = clock::now();
+    run_stage(s.kind);
+    s.seconds += std::chrono::duration<double>(clock::now() - t0).count();
+  }
 }
 
 void Simulation::run_to(double t) {
@@ -128,10 +182,11 @@ void Simulation::retune(const RunSetup& s) {
                                 "kernel or collision differ)");
   const LatticeUnits u = derive(s.flow);
   if (s.single != o.single) throw std::invalid_argument("a change of domain.precision needs a restart of the cell");
-  std::visit([&](auto& l) { l.set_wall_speed(u.wall_speed); }, lat_);  // validates the Mach number first
+  std::visit([&](auto& l) { l.set_wall_speed(s.shear ? u.wall_speed : 0.0); }, lat_);  // validates the Mach number first
   units_ = u;
   setup_ = s;
   membrane_ = membrane::Membrane(cell_.mesh, membrane_params(s, units_));
+  compile();
 }
 
 Diagnostics Simulation::diagnostics() const {

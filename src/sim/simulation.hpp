@@ -22,6 +22,7 @@
 #include "membrane/membrane.hpp"
 #include "membrane/shapes.hpp"
 #include "sim/diagnostics.hpp"
+#include "sim/pipeline.hpp"
 #include "sim/units.hpp"
 
 namespace rbcx::sim {
@@ -45,6 +46,7 @@ struct RunSetup {
   double area_modulus = 0.0;    // kS / Es, global area penalty (0: off)
   double volume_modulus = 0.0;  // kV R / Es, global volume penalty (0: off)
   bool elastic = true;  // the effect "elasticity"
+  bool shear = true;    // the effect "shear": moving walls (false: walls at rest, still fluid)
   double y0 = 0.0;      // start above the centre plane, lattice spacings
   coupling::Kernel kernel = coupling::Kernel::four_point;
   lattice::Collision collision = lattice::Collision::trt;
@@ -73,7 +75,8 @@ struct State {
   std::vector<double> populations;
 };
 
-// Wall-clock seconds spent in each part of the step, summed since construction.
+// Wall-clock seconds spent in each part of the step, summed since construction: the stages
+// (stages()) gathered by kind, membrane = triangle terms + bending.
 struct StepTimes {
   double membrane = 0, spread = 0, interpolate = 0, move = 0, lattice = 0;
   double total() const { return membrane + spread + interpolate + move + lattice; }
@@ -119,12 +122,18 @@ class Simulation {
     return visit_lattice([](const auto& l) { return l.wall_speed(); });
   }
   Diagnostics diagnostics() const;
-  const StepTimes& times() const { return times_; }
+  StepTimes times() const;
+  // The step's stages, compiled from the setup's effects, with their times (pipeline.hpp).
+  const std::vector<Stage>& stages() const { return stages_; }
+  // The physics effects this setup computes: what the stages were compiled from.
+  EffectSet effects() const;
 
  private:
   // f(lattice, its spreader) in the setup's precision (defined in simulation.cpp, its only user).
   template <class F>
   void visit_coupling(F&& f);
+  void run_stage(StageKind k);
+  void compile();
 
   RunSetup setup_;
   LatticeUnits units_;
@@ -137,7 +146,9 @@ class Simulation {
   membrane::Points X_, F_, U_;
   double V0_ = 0, A0_ = 0;
   double t_star_ = 0;
-  StepTimes times_;
+  std::vector<Stage> stages_;
+  bool first_force_stage_triangles_ = false;  // which stage converts the nodes for the forces
+  StageKind last_force_stage_ = StageKind::spread;  // which one writes F_
 };
 
 }  // namespace rbcx::sim

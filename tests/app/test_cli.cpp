@@ -134,6 +134,23 @@ TEST(Cli, UnstableRunStopsWithTheReasonAndKeepsTheLastGoodState) {
   fs::remove_all(dir);
 }
 
+// `rbcx bench step --scene` times the step the scene compiles, stage by stage by name; an
+// effect turned off has no stage there (sim/pipeline.hpp).
+TEST(Cli, BenchStepSceneReportsEveryStageByName) {
+  const std::string base = "bench step --scene " + scenes + "swinging_G1.0.toml --set cell.mesh_level=2 --seconds 0.05 --json";
+  const Result all = rbcx(base);
+  ASSERT_EQ(all.code, 0) << all.out;
+  for (const char* k : {"\"stages\": {\"elasticity+area_constraint\": ", "\"bending\": ", "\"spread\": ",
+                        "\"lattice+shear\": ", "\"interpolate\": ", "\"move\": ", "\"membrane_ms\": "})
+    EXPECT_THAT(all.out, HasSubstr(k));
+  const Result off = rbcx(base + " --set 'effects.disable=[\"bending\", \"area_constraint\", \"shear\"]'");
+  ASSERT_EQ(off.code, 0) << off.out;
+  EXPECT_THAT(off.out, HasSubstr("\"stages\": {\"elasticity\": "));
+  EXPECT_THAT(off.out, HasSubstr("\"lattice\": "));
+  for (const char* gone : {"bending", "area_constraint", "lattice+shear"})
+    EXPECT_THAT(off.out, ::testing::Not(HasSubstr(std::string("\"") + gone + "\": "))) << gone;
+}
+
 // `rbcx bench lattice --json` is read by scripts: the fields the issues name, and the best step
 // pair can never be slower than the mean over the run. Each row's roofline fraction is its own
 // bandwidth over an in-place reference with the row's access pattern (19 streams of the
@@ -199,7 +216,8 @@ TEST(Cli, BenchStepJsonNamesTheTermsAndTheMembraneShare) {
   for (const char* t : {"\"bending\": false, \"terms\": \"skalak\"", "\"bending\": true, \"terms\": \"skalak+bending\"",
                         "\"bending\": true, \"terms\": \"skalak+bending+area+volume\""})
     EXPECT_THAT(r.out, HasSubstr(t));
-  for (const char* k : {"\"membrane_ms\": ", "\"bare_lattice_ms\": ", "\"non_lattice_fraction\": ", "\"membrane_share\": "})
+  for (const char* k : {"\"membrane_ms\": ", "\"bare_lattice_ms\": ", "\"non_lattice_fraction\": ", "\"membrane_share\": ",
+                        "\"stages\": {"})
     EXPECT_THAT(r.out, HasSubstr(k));
   // The share is the row's own membrane time over its bare lattice step.
   const std::size_t row = r.out.find("\"terms\": \"skalak+bending\"");

@@ -113,3 +113,23 @@ TEST(Play, BadRecordingFailsBeforeAnySimulation) {
   EXPECT_EQ(rbcx("play --list").code, 0);
   fs::remove_all(dir);
 }
+
+// Velocity slices are computed only where something asks for them: frames whose views show
+// streamlines, snapshots of a scene with the flow_field output. Streamlines off in every view and
+// flow_field off: none at all; the default views: one per frame.
+TEST(Play, SlicesOnlyWhereAViewOrOutputAsksForThem) {
+  const fs::path dir = temp("rbcx_play_slices");
+  fs::remove_all(dir);
+  const fs::path rec = write_recording(dir, false);
+  const Result with = rbcx("play " + rec.string() + " --out " + (dir / "with").string());
+  ASSERT_EQ(with.code, 0) << with.out;
+  EXPECT_THAT(with.out, HasSubstr("velocity slices: 4 for frames, 4 for results snapshots"));
+  std::ofstream(dir / "rec_off.toml") << "description = \"no streamlines\"\nscene = \"tiny.toml\"\n"
+                                         "[overrides.effects]\ndisable = [\"flow_field\"]\n"
+                                         "[capture]\nevery = 0.1\nsize = \"320x240\"\noutputs = [\"frames\", \"results\"]\n"
+                                         "[[set]]\nt = 0\nflow = \"off\"\n";
+  const Result without = rbcx("play " + (dir / "rec_off.toml").string() + " --out " + (dir / "without").string());
+  ASSERT_EQ(without.code, 0) << without.out;
+  EXPECT_THAT(without.out, HasSubstr("velocity slices: 0 for frames, 0 for results snapshots"));
+  fs::remove_all(dir);
+}

@@ -41,6 +41,27 @@ TEST(Session, PublishesEveryFrameInRecordingMode) {
   }
   EXPECT_TRUE(frames.back().last);
   EXPECT_EQ(s.dropped_frames(), 0);
+  EXPECT_EQ(s.frame_slices(), 6);
+}
+
+// Frames carry velocity slices only when a view asks for streamlines.
+TEST(Session, FramesWithoutStreamlineViewsComputeNoSlices) {
+  const std::string scene = fixtures::write_tiny_scene(temp("rbcx_session_noslices"));
+  run::SessionOptions o;
+  o.frame_every = 0.1;
+  o.t_end = 0.3;
+  o.frame_slices = false;
+  run::Session s(scene, {}, o);
+  s.start();
+  run::Frame f;
+  int frames = 0;
+  while (s.next(f)) {
+    ASSERT_TRUE(f.error.empty()) << f.error;
+    EXPECT_TRUE(f.snapshot.flow.empty());
+    ++frames;
+  }
+  EXPECT_EQ(frames, 4);
+  EXPECT_EQ(s.frame_slices(), 0);
 }
 
 // A timeline `G` at t* = 1: with Re = "auto" below its ceiling the shear rate follows G, so the

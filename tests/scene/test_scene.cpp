@@ -104,16 +104,25 @@ TEST(Scene, AreaPenaltyTightensTheCouplingAndCostsSteps) {
   EXPECT_NEAR(u.steps_per_tstar / sim::derive(scene::run_setup(plain).flow).steps_per_tstar, factor, 1e-9 * factor);
   EXPECT_THAT(error_of("[cell]\narea_modulus = -1\n"), HasSubstr("cell.area_modulus"));
   EXPECT_THAT(error_of("[cell]\nvolume_modulus = -1\n"), HasSubstr("must be >= 0"));
-  EXPECT_THAT(error_of("[cell]\narea_modulus = 10\n[effects]\ndisable = [\"area_constraint\"]\n"),
-              HasSubstr("needs the effect \"area_constraint\""));
+  // Disabled, the penalty is not built and the "auto" Re is that of a scene without it.
+  const scene::Scene masked =
+      scene::parse("[flow]\nG = 0.0005\n[cell]\narea_modulus = 2000\n[effects]\ndisable = [\"area_constraint\"]\n", "t");
+  EXPECT_FALSE(sim::has(masked.effects, sim::Effect::area_constraint));
+  EXPECT_EQ(scene::run_setup(masked).area_modulus, 0.0);
+  EXPECT_DOUBLE_EQ(masked.Re, plain.Re);
   EXPECT_FALSE(sim::has(plain.effects, sim::Effect::area_constraint));
   EXPECT_TRUE(sim::has(held.effects, sim::Effect::area_constraint));
 }
 
-TEST(Scene, EffectsFollowTheContentAndRefuseContradictions) {
+// Effects follow the content, and the user's mask wins: a disabled effect is not computed
+// whatever its modulus; shear off means walls at rest.
+TEST(Scene, EffectsFollowTheContentAndTheMaskWins) {
   EXPECT_TRUE(sim::has(scene::parse("[cell]\nbending = 0.01\n", "t").effects, sim::Effect::bending));
-  EXPECT_THAT(error_of("[cell]\nbending = 0.01\n[effects]\ndisable = [\"bending\"]\n"),
-              HasSubstr("needs the effect \"bending\""));
+  const scene::Scene off = scene::parse("[cell]\nbending = 0.01\n[effects]\ndisable = [\"bending\", \"shear\"]\n", "t");
+  EXPECT_FALSE(sim::has(off.effects, sim::Effect::bending));
+  EXPECT_EQ(scene::run_setup(off).flow.bending, 0.0);
+  EXPECT_FALSE(scene::run_setup(off).shear);
+  EXPECT_TRUE(scene::run_setup(scene::parse("", "t")).shear);
   const scene::Scene s = scene::parse("[effects]\ndisable = [\"bending\", \"marker\"]\n", "t");
   EXPECT_FALSE(sim::has(s.effects, sim::Effect::marker));
   ASSERT_EQ(s.warnings.size(), 1u);  // bending was off anyway
