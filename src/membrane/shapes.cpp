@@ -1,5 +1,7 @@
 #include "membrane/shapes.hpp"
 
+#include <atomic>
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -41,7 +43,14 @@ Points spheroid(const Points& u, double aspect) {
   return x;
 }
 
+namespace {
+std::atomic<long> cells_made{0};
+}  // namespace
+
+long cells_built() { return cells_made.load(); }
+
 Cell make_cell(const CellSpec& s) {
+  ++cells_made;
   if (s.level < 0 || s.level > max_level) {
     std::ostringstream m;
     m << "cell.mesh_level must be 0..5 (12, 42, 162, 642, 2562, 10242 nodes), got " << s.level;

@@ -42,5 +42,8 @@ struct Cell {
 
 // Builds the cell; throws std::invalid_argument naming the bad field and what is allowed.
 Cell make_cell(const CellSpec& spec);
+// How many cells (meshes) make_cell has built in this process: a live change that must not
+// rebuild the mesh is tested against it.
+long cells_built();
 
 }  // namespace rbcx::membrane

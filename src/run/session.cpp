@@ -10,46 +10,18 @@
 
 namespace rbcx::run {
 
-namespace {
-std::string number_text(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  std::string s = b;
-  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
-  return s;
-}
-}  // namespace
 
 Session::Session(std::string scene_path, std::vector<std::string> overrides, SessionOptions o)
-    : path_(std::move(scene_path)), opt_(std::move(o)), frames_(opt_.lossless) {
-  for (const std::string& kv : overrides) {
-    const auto eq = kv.find('=');
-    set_override(kv.substr(0, eq), eq == std::string::npos ? "" : kv.substr(eq + 1));
-  }
-  // Everything is parsed and checked here, on the caller's thread, before any simulation.
-  initial_ = scene_ = scene::load(path_, override_list());
-  disabled_ = scene_.disable;
+    : opt_(std::move(o)), frames_(opt_.lossless) {
+  // Everything is parsed and checked here, on the caller's thread, before any simulation; after
+  // this the scene changes only by typed commands.
+  initial_ = scene_ = scene::load(scene_path, overrides);
   t_end_ = opt_.t_end > 0 ? opt_.t_end : scene_.t_end;
   std::stable_sort(opt_.timeline.begin(), opt_.timeline.end(),
                    [](const Command& a, const Command& b) { return a.at_t < b.at_t; });
 }
 
 Session::~Session() { stop(); }
-
-std::vector<std::string> Session::override_list() const {
-  std::vector<std::string> v;
-  for (const auto& [k, val] : overrides_) v.push_back(k + "=" + val);
-  return v;
-}
-
-void Session::set_override(const std::string& key, const std::string& value) {
-  for (auto& kv : overrides_)
-    if (kv.first == key) {
-      kv.second = value;
-      return;
-    }
-  overrides_.emplace_back(key, value);
-}
 
 void Session::start() {
   runner_ = std::make_unique<Runner>(scene_, opt_.threads);
@@ -100,48 +72,44 @@ void Session::apply(const Command& c) {
     restart("cell reset to t* = 0", true);
     return;
   }
-  const auto saved = overrides_;
-  const auto saved_disabled = disabled_;
-  const scene::Scene saved_scene = scene_;
+  // A typed change of the scene in force (scene.hpp): checked like the file's key, nothing read
+  // from disk, no mesh built unless the geometry changes. Then the solver retunes in place, or
+  // the cell restarts for what it cannot change in place.
   bool needs_restart = false;
   std::string what;
-  switch (c.kind) {
-    case K::set_G: set_override("flow.G", number_text(c.value)), what = "G"; break;
-    case K::set_Re: set_override("flow.Re", c.on ? "\"auto\"" : number_text(c.value)), what = "Re"; break;
-    case K::set_bending: set_override("cell.bending", number_text(c.value)), what = "bending"; break;
-    case K::set_effect: {
-      disabled_.erase(std::remove(disabled_.begin(), disabled_.end(), c.text), disabled_.end());
-      if (!c.on) disabled_.push_back(c.text);
-      std::string list = "[";
-      for (const std::string& d : disabled_) list += (list.size() > 1 ? ", \"" : "\"") + d + "\"";
-      set_override("effects.disable", list + "]");
-      what = "effect " + c.text;
-      break;
-    }
-    case K::set_theta0: set_override("cell.theta0_deg", number_text(c.value)), needs_restart = true, what = "theta0"; break;
-    case K::set_mesh_level:
-      set_override("cell.mesh_level", std::to_string(static_cast<int>(c.value))), needs_restart = true;
-      what = "mesh level " + std::to_string(static_cast<int>(c.value));
-      break;
-    case K::set_kernel: set_override("domain.kernel", "\"" + c.text + "\""), needs_restart = true, what = "kernel " + c.text; break;
-    default: return;
-  }
   try {
-    scene::Scene next = scene::load(path_, override_list());
-    scene_ = next;
+    scene::Scene next;
+    switch (c.kind) {
+      case K::set_G: next = scene::with_G(scene_, c.value), what = "G"; break;
+      case K::set_Re: next = scene::with_Re(scene_, c.on ? 0.0 : c.value), what = "Re"; break;
+      case K::set_bending: next = scene::with_bending(scene_, c.value), what = "bending"; break;
+      case K::set_effect: next = scene::with_effect(scene_, c.text, c.on), what = "effect " + c.text; break;
+      case K::set_theta0: next = scene::with_theta0(scene_, c.value), needs_restart = true, what = "theta0"; break;
+      case K::set_mesh_level:
+        next = scene::with_mesh_level(scene_, static_cast<int>(c.value)), needs_restart = true;
+        what = "mesh level " + std::to_string(static_cast<int>(c.value));
+        break;
+      case K::set_kernel: next = scene::with_kernel(scene_, c.text), needs_restart = true, what = "kernel " + c.text; break;
+      default: return;
+    }
     if (needs_restart) {
-      restart("cell restarted: " + what, false);
+      const scene::Scene saved = scene_;
+      scene_ = next;
+      try {
+        restart("cell restarted: " + what, false);
+      } catch (...) {
+        scene_ = saved;
+        throw;
+      }
       return;
     }
-    runner_->retune(scene_);
+    runner_->retune(next);
+    scene_ = next;
     char b[96];
     std::snprintf(b, sizeof b, " changed live at t* = %.4g", t_offset_ + runner_->simulation().t_star());
     note(what + b);
   } catch (const std::exception& e) {
     // A change the scene or the solver refuses leaves everything as it was, and says why.
-    overrides_ = saved;
-    disabled_ = saved_disabled;
-    scene_ = saved_scene;
     note("refused: " + std::string(e.what()));
   }
 }

@@ -93,17 +93,11 @@ class Session {
   void restart(const std::string& why, bool reset_clock);
   Frame make_frame(long index);
 
-  std::vector<std::string> override_list() const;
-  void set_override(const std::string& key, const std::string& value);
-
-  std::string path_;
-  std::vector<std::pair<std::string, std::string>> overrides_;  // key, value; later ones win
   SessionOptions opt_;
   scene::Scene initial_, scene_;
   std::unique_ptr<Runner> runner_;
   double t_offset_ = 0;  // t* of the current cell's start (restarts keep the clock running)
   double t_end_ = 0;
-  std::vector<std::string> disabled_;  // effects the user turned off
   std::vector<float> t_hist_, d_hist_, theta_hist_;
   std::string notice_;
   std::vector<std::string> events_;

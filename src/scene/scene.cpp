@@ -2,6 +2,7 @@
 
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -90,6 +91,55 @@ void apply_override(toml::table& root, const std::string& o, const Scene& s) {
 }
 
 }  // namespace
+
+// What follows from the keys: the matched resolution (a mesh is built for it only when
+// `remesh`: the geometry is new), the effects, the "auto" Re. Shared by parsing and by typed
+// live changes, so both give the same scene.
+void resolve(Scene& s, bool remesh) {
+  // The cell must fit between the walls with a lattice spacing or two to spare.
+  if (!(std::abs(s.y0) <= 0.5 * s.box - 1.5))
+    throw SceneError(s.source + ": cell.y0 must keep the cell off the walls: |y0| <= box/2 - 1.5 = " +
+                     std::to_string(0.5 * s.box - 1.5) + " (in R), got " + std::to_string(s.y0));
+  // Resolution matched to the mesh: mean edge = one lattice spacing.
+  if (s.resolution_match && remesh) {
+    membrane::CellSpec c;
+    c.shape = membrane::parse_shape(s.shape);
+    c.aspect = s.aspect;
+    c.level = s.mesh_level;
+    c.radius = 1.0;
+    const membrane::Cell cell = membrane::make_cell(c);
+    s.resolution = 1.0 / membrane::quality(cell.mesh.nodes, cell.mesh.triangles).mean_edge;
+  }
+  // Effects: derived from the content, then masked.
+  using sim::Effect;
+  s.effects.reset();
+  s.warnings.clear();
+  sim::set(s.effects, Effect::shear);
+  sim::set(s.effects, Effect::elasticity);
+  sim::set(s.effects, Effect::bending, s.bending > 0.0);
+  sim::set(s.effects, Effect::area_constraint, s.area_modulus > 0.0);
+  sim::set(s.effects, Effect::volume_constraint, s.volume_modulus > 0.0);
+  sim::set(s.effects, Effect::marker);
+  // Slices go with snapshots: without snapshots there is nothing to store them in.
+  sim::set(s.effects, Effect::flow_field, s.snapshot_every > 0.0);
+  for (const std::string& d : s.disable) {
+    const Effect e = *sim::parse_effect(d);
+    // The user's mask wins: a disabled effect is not computed whatever its modulus says.
+    if (!sim::has(s.effects, e))
+      s.warnings.push_back("effects.disable lists \"" + d + "\", which this scene does not use anyway");
+    sim::set(s.effects, e, false);
+  }
+  // "auto" Re: the largest Re up to the ceiling whose explicit membrane coupling stays within
+  // the bound Es dt / (mu dx) = Re nu / (G R) <= max_membrane_stability (a global area penalty
+  // stiffens it, sim::area_stiffness; only the penalties that are on count).
+  const double area = sim::has(s.effects, sim::Effect::area_constraint) ? s.area_modulus : 0.0;
+  const double volume = sim::has(s.effects, sim::Effect::volume_constraint) ? s.volume_modulus : 0.0;
+  const double nu = (s.tau - 0.5) / 3.0;
+  if (s.Re_auto)
+    s.Re = std::min(re_auto_ceiling, max_membrane_stability * s.G * s.resolution / nu /
+                                         sim::area_stiffness(sim::breathing_modulus(area, volume), s.resolution));
+
+}
 
 Scene parse(const std::string& text, const std::string& source, const std::vector<std::string>& overrides) {
   Scene s;
@@ -209,49 +259,75 @@ Scene parse(const std::string& text, const std::string& source, const std::vecto
     }
   }
 
-  // The cell must fit between the walls with a lattice spacing or two to spare.
-  if (auto n = get("cell", "y0"))
-    if (!(std::abs(s.y0) <= 0.5 * s.box - 1.5))
-      fail(s, *n, "cell.y0", "must keep the cell off the walls: |y0| <= box/2 - 1.5 = " + std::to_string(0.5 * s.box - 1.5) +
-                                 " (in R), got " + std::to_string(s.y0));
-  // Resolution matched to the mesh: mean edge = one lattice spacing.
-  if (s.resolution_match) {
-    membrane::CellSpec c;
-    c.shape = membrane::parse_shape(s.shape);
-    c.aspect = s.aspect;
-    c.level = s.mesh_level;
-    c.radius = 1.0;
-    const membrane::Cell cell = membrane::make_cell(c);
-    s.resolution = 1.0 / membrane::quality(cell.mesh.nodes, cell.mesh.triangles).mean_edge;
-  }
-  // Effects: derived from the content, then masked.
-  using sim::Effect;
-  sim::set(s.effects, Effect::shear);
-  sim::set(s.effects, Effect::elasticity);
-  sim::set(s.effects, Effect::bending, s.bending > 0.0);
-  sim::set(s.effects, Effect::area_constraint, s.area_modulus > 0.0);
-  sim::set(s.effects, Effect::volume_constraint, s.volume_modulus > 0.0);
-  sim::set(s.effects, Effect::marker);
-  // Slices go with snapshots: without snapshots there is nothing to store them in.
-  sim::set(s.effects, Effect::flow_field, s.snapshot_every > 0.0);
-  for (const std::string& d : s.disable) {
-    const Effect e = *sim::parse_effect(d);
-    // The user's mask wins: a disabled effect is not computed whatever its modulus says.
-    if (!sim::has(s.effects, e))
-      s.warnings.push_back("effects.disable lists \"" + d + "\", which this scene does not use anyway");
-    sim::set(s.effects, e, false);
-  }
-  // "auto" Re: the largest Re up to the ceiling whose explicit membrane coupling stays within
-  // the bound Es dt / (mu dx) = Re nu / (G R) <= max_membrane_stability (a global area penalty
-  // stiffens it, sim::area_stiffness; only the penalties that are on count).
-  const double area = sim::has(s.effects, sim::Effect::area_constraint) ? s.area_modulus : 0.0;
-  const double volume = sim::has(s.effects, sim::Effect::volume_constraint) ? s.volume_modulus : 0.0;
-  const double nu = (s.tau - 0.5) / 3.0;
-  if (s.Re_auto)
-    s.Re = std::min(re_auto_ceiling, max_membrane_stability * s.G * s.resolution / nu /
-                                         sim::area_stiffness(sim::breathing_modulus(area, volume), s.resolution));
-
+  resolve(s, true);
   return s;
+}
+
+namespace {
+[[noreturn]] void refuse(const Scene& s, const std::string& key, const std::string& what) {
+  throw SceneError(s.source + ": " + key + " " + what);
+}
+}  // namespace
+
+Scene with_G(const Scene& s, double G) {
+  if (!(G > 0.0) || !std::isfinite(G)) refuse(s, "flow.G", "must be a positive number, got " + std::to_string(G));
+  Scene n = s;
+  n.G = G;
+  resolve(n, false);
+  return n;
+}
+
+Scene with_Re(const Scene& s, double Re) {
+  if (!std::isfinite(Re)) refuse(s, "flow.Re", "must be a positive number or \"auto\"");
+  Scene n = s;
+  n.Re_auto = !(Re > 0.0);
+  if (!n.Re_auto) n.Re = Re;
+  resolve(n, false);
+  return n;
+}
+
+Scene with_bending(const Scene& s, double bending) {
+  if (!(bending >= 0.0) || !std::isfinite(bending))
+    refuse(s, "cell.bending", "must be >= 0 (kappa / (Es R^2)), got " + std::to_string(bending));
+  Scene n = s;
+  n.bending = bending;
+  resolve(n, false);
+  return n;
+}
+
+Scene with_effect(const Scene& s, const std::string& effect, bool on) {
+  if (!sim::parse_effect(effect)) refuse(s, "effects.disable", "entries must be effect names: " + sim::effect_names());
+  Scene n = s;
+  n.disable.erase(std::remove(n.disable.begin(), n.disable.end(), effect), n.disable.end());
+  if (!on) n.disable.push_back(effect);
+  resolve(n, false);
+  return n;
+}
+
+Scene with_theta0(const Scene& s, double theta0_deg) {
+  if (!std::isfinite(theta0_deg)) refuse(s, "cell.theta0_deg", "must be a finite number of degrees");
+  Scene n = s;
+  n.theta0_deg = theta0_deg;
+  resolve(n, false);
+  return n;
+}
+
+Scene with_mesh_level(const Scene& s, int level) {
+  if (level < 0 || level > membrane::max_level)
+    refuse(s, "cell.mesh_level", "must be an integer 0..5 (12, 42, 162, 642, 2562, 10242 nodes)");
+  Scene n = s;
+  n.mesh_level = level;
+  resolve(n, true);
+  return n;
+}
+
+Scene with_kernel(const Scene& s, const std::string& kernel) {
+  if (kernel != "2-point" && kernel != "3-point" && kernel != "4-point")
+    refuse(s, "domain.kernel", "must be one of 2-point, 3-point, 4-point, got \"" + kernel + "\"");
+  Scene n = s;
+  n.kernel = kernel;
+  resolve(n, false);
+  return n;
 }
 
 Scene load(const std::string& path, const std::vector<std::string>& overrides) {

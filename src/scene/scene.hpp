@@ -72,6 +72,18 @@ struct SceneError : std::runtime_error {
 Scene parse(const std::string& text, const std::string& source, const std::vector<std::string>& overrides = {});
 Scene load(const std::string& path, const std::vector<std::string>& overrides = {});
 
+// Typed changes of a resolved scene (the live session's commands): the key checked as the file's
+// would be, then only what depends on it re-derived. No file and no TOML are involved, and a
+// mesh is built only when the geometry changes (mesh level). Throw SceneError naming the key
+// and what is allowed.
+Scene with_G(const Scene& s, double G);
+Scene with_Re(const Scene& s, double Re);  // Re <= 0: "auto"
+Scene with_bending(const Scene& s, double bending);
+Scene with_effect(const Scene& s, const std::string& effect, bool on);
+Scene with_theta0(const Scene& s, double theta0_deg);
+Scene with_mesh_level(const Scene& s, int level);
+Scene with_kernel(const Scene& s, const std::string& kernel);
+
 // The fully resolved scene as TOML (every key, with the values used), for results files.
 std::string to_toml(const Scene& s);
 

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "tiny_scene.hpp"
+#include "membrane/shapes.hpp"
 #include "run/session.hpp"
 
 using namespace rbcx;
@@ -100,6 +101,32 @@ TEST(Session, TimelineGChangesTheWallSpeedFromExactlyThatStep) {
   EXPECT_NEAR(steps[changed_at].second / u0, 2.0, 1e-12);
   for (std::size_t k = changed_at; k < steps.size(); ++k) EXPECT_EQ(steps[k].second, steps[changed_at].second);
   EXPECT_THAT(notice, ::testing::HasSubstr("G changed live"));
+}
+
+// A live G change touches no file and builds no mesh: the scene file is gone before the change
+// applies, and the count of meshes built stays where the start left it.
+TEST(Session, ALiveGChangeReadsNoFileAndBuildsNoMesh) {
+  const fs::path dir = temp("rbcx_session_live");
+  const std::string scene = fixtures::write_tiny_scene(dir);
+  run::SessionOptions o;
+  o.frame_every = 0.1;
+  o.t_end = 0.4;
+  o.timeline.push_back({run::Command::Kind::set_G, 0.002, "", true, 0.2});
+  run::Session s(scene, {}, o);
+  s.start();
+  fs::remove_all(dir);  // nothing may read it again
+  const long built = membrane::cells_built();
+  run::Frame f;
+  std::string notice;
+  double G = 0;
+  while (s.next(f)) {
+    ASSERT_TRUE(f.error.empty()) << f.error;
+    notice = f.notice;
+    G = f.scene->G;
+  }
+  EXPECT_THAT(notice, ::testing::HasSubstr("G changed live"));
+  EXPECT_DOUBLE_EQ(G, 0.002);
+  EXPECT_EQ(membrane::cells_built(), built);
 }
 
 // Commands from another thread while the solver runs (TSan watches this one); a change the
