@@ -64,6 +64,7 @@ rbcx_target_defaults(rbcx_sim)
 find_package(tomlplusplus REQUIRED)
 add_library(rbcx_scene STATIC
   scene/scene.cpp
+  scene/toml_text.cpp
   scene/validity.cpp)
 target_include_directories(rbcx_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rbcx_scene PUBLIC rbcx_sim PRIVATE tomlplusplus::tomlplusplus)

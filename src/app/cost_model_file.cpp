@@ -7,12 +7,23 @@
 #include <stdexcept>
 #include <toml++/toml.h>
 
+#include <fstream>
+#include <sstream>
+
+#include "scene/toml_text.hpp"
+
 namespace rbcx::app {
 
 sim::CostModel read_cost_model(const std::string& path) {
   toml::table t;
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot read the cost model");
+  std::stringstream text;
+  text << in.rdbuf();
+  if (const auto bad = scene::check_toml_text(text.str()))
+    throw std::runtime_error(path + ":" + std::to_string(bad->line) + ":" + std::to_string(bad->column) + ": " + bad->what);
   try {
-    t = toml::parse_file(path);
+    t = toml::parse(text.str(), path);
   } catch (const toml::parse_error& e) {
     std::ostringstream m;
     m << path << ":" << e.source().begin.line << ":" << e.source().begin.column << ": " << e.description();

@@ -74,10 +74,17 @@ Checkpoint read_checkpoint(const std::string& path) {
     H5Fclose(f);
     throw std::runtime_error(path + ": not a complete rbcx checkpoint (" + what + ")");
   };
+  // One value per attribute: an array where one belongs would overrun what it is read into.
+  auto single = [&](hid_t a) {
+    hid_t sp = H5Aget_space(a);
+    const bool one = sp >= 0 && H5Sget_simple_extent_npoints(sp) == 1;
+    if (sp >= 0) H5Sclose(sp);
+    return one;
+  };
   auto get = [&](const char* name, hid_t type, void* v) {
     if (H5Aexists(f, name) <= 0) fail(std::string("no ") + name);
     hid_t a = H5Aopen(f, name, H5P_DEFAULT);
-    const herr_t e = H5Aread(a, type, v);
+    const herr_t e = single(a) ? H5Aread(a, type, v) : -1;
     H5Aclose(a);
     if (e < 0) fail(std::string("bad ") + name);
   };
@@ -85,10 +92,12 @@ Checkpoint read_checkpoint(const std::string& path) {
     if (H5Aexists(f, name) <= 0) fail(std::string("no ") + name);
     hid_t a = H5Aopen(f, name, H5P_DEFAULT);
     hid_t t = H5Aget_type(a);
-    std::string s(H5Tget_size(t), '\0');
-    H5Aread(a, t, s.data());
+    const bool ok = single(a) && H5Tget_class(t) == H5T_STRING && !H5Tis_variable_str(t);
+    std::string s(ok ? H5Tget_size(t) : 0, '\0');
+    if (ok) H5Aread(a, t, s.data());
     H5Tclose(t);
     H5Aclose(a);
+    if (!ok) fail(std::string("bad ") + name);
     return s.substr(0, s.find('\0'));
   };
   c.scene_toml = text("scene_toml");

@@ -20,6 +20,20 @@ std::vector<hsize_t> dims_of(hid_t file, const char* name) {
   H5Dclose(d);
   return dims;
 }
+// Reads attribute `name` of `obj` as `count` values of `type` into `out`: false if it is absent,
+// not convertible, or holds another number of values (an array where one number belongs would
+// overrun `out`; found by scripts/fuzz's results target).
+bool read_attribute(hid_t obj, const char* name, hid_t type, void* out, hssize_t count) {
+  if (H5Aexists(obj, name) <= 0) return false;
+  hid_t a = H5Aopen(obj, name, H5P_DEFAULT);
+  if (a < 0) return false;
+  hid_t sp = H5Aget_space(a);
+  const bool fits = sp >= 0 && H5Sget_simple_extent_npoints(sp) == count;
+  if (sp >= 0) H5Sclose(sp);
+  const bool ok = fits && H5Aread(a, type, out) >= 0;
+  H5Aclose(a);
+  return ok;
+}
 }  // namespace
 
 void ResultsReader::fail(const std::string& what) const { throw std::runtime_error(path_ + ": " + what); }
@@ -59,11 +73,8 @@ ResultsReader::ResultsReader(const std::string& path) : path_(path) {
       slice_ny_ = static_cast<int>(us[1]);
       slice_nx_ = static_cast<int>(us[2]);
       hid_t ds = H5Dopen2(file_, "/snapshots/velocity_slice", H5P_DEFAULT);
-      for (auto [name, out] : {std::pair{"x0_R", &slice_x0_}, std::pair{"spacing_R", &slice_dx_}}) {
-        hid_t a = H5Aopen(ds, name, H5P_DEFAULT);
-        if (a < 0 || H5Aread(a, H5T_NATIVE_DOUBLE, out) < 0) slice_nx_ = 0;
-        if (a >= 0) H5Aclose(a);
-      }
+      for (auto [name, out] : {std::pair{"x0_R", &slice_x0_}, std::pair{"spacing_R", &slice_dx_}})
+        if (!read_attribute(ds, name, H5T_NATIVE_DOUBLE, out, 1)) slice_nx_ = 0;
       H5Dclose(ds);
     }
   } catch (...) {
@@ -79,10 +90,7 @@ ResultsReader::~ResultsReader() {
 double ResultsReader::attribute(const std::string& name) const {
   if (H5Aexists(file_, name.c_str()) <= 0) fail("no root attribute '" + name + "'");
   double v = 0;
-  hid_t a = H5Aopen(file_, name.c_str(), H5P_DEFAULT);
-  const herr_t e = H5Aread(a, H5T_NATIVE_DOUBLE, &v);
-  H5Aclose(a);
-  if (e < 0) fail("root attribute '" + name + "' is not a number");
+  if (!read_attribute(file_, name.c_str(), H5T_NATIVE_DOUBLE, &v, 1)) fail("root attribute '" + name + "' is not a number");
   return v;
 }
 
@@ -91,7 +99,10 @@ std::string ResultsReader::text_attribute(const std::string& name) const {
   hid_t a = H5Aopen(file_, name.c_str(), H5P_DEFAULT);
   hid_t t = H5Aget_type(a);
   std::string s;
-  if (H5Tget_class(t) == H5T_STRING && !H5Tis_variable_str(t)) {
+  hid_t sp = H5Aget_space(a);
+  const bool one = sp >= 0 && H5Sget_simple_extent_npoints(sp) == 1;
+  if (sp >= 0) H5Sclose(sp);
+  if (one && H5Tget_class(t) == H5T_STRING && !H5Tis_variable_str(t)) {
     s.resize(H5Tget_size(t));
     H5Aread(a, t, s.data());
     s.resize(s.find('\0') == std::string::npos ? s.size() : s.find('\0'));
@@ -106,10 +117,8 @@ bool ResultsReader::has_attribute(const std::string& name) const { return H5Aexi
 int ResultsReader::lattice_edge() const {
   if (!has_attribute("lattice_shape")) fail("no root attribute 'lattice_shape'");
   int shape[3] = {0, 0, 0};
-  hid_t a = H5Aopen(file_, "lattice_shape", H5P_DEFAULT);
-  const herr_t e = H5Aread(a, H5T_NATIVE_INT, shape);
-  H5Aclose(a);
-  if (e < 0) fail("root attribute 'lattice_shape' is not three integers");
+  if (!read_attribute(file_, "lattice_shape", H5T_NATIVE_INT, shape, 3))
+    fail("root attribute 'lattice_shape' is not three integers");
   return shape[0];
 }
 

@@ -49,6 +49,14 @@ auto add_through_quads(const Points& x, Points& f, NodeQuads& xq, NodeQuads& fq,
 
 using LaneIndex = long long __attribute__((vector_size(32)));
 
+// Two quads' lanes picked by constant indices (0-3 the first, 4-7 the second): GCC's and
+// clang's spellings of the same shuffle (clang builds the fuzzers, scripts/fuzz).
+#if defined(__clang__)
+#define RBCX_SHUFFLE(a, b, i0, i1, i2, i3) __builtin_shufflevector(a, b, i0, i1, i2, i3)
+#else
+#define RBCX_SHUFFLE(a, b, i0, i1, i2, i3) __builtin_shuffle(a, b, LaneIndex{i0, i1, i2, i3})
+#endif
+
 // A node's place in a NodeQuads as a byte offset: the element loops keep their corners so, as
 // an index cost two instructions per corner and access (sign extension, scaling by 32 bytes;
 // x86 addressing scales by 8 at most), a tenth of the loops' instructions.
@@ -65,13 +73,13 @@ inline int node_of(NodeOffset o) { return static_cast<int>(o / sizeof(Lanes)); }
 // Corner coordinates of four elements: x[l], y[l], z[l] of the node at off[l].
 [[gnu::always_inline]] inline void gather(const Lanes* q, const NodeOffset (&off)[4], Lanes& x, Lanes& y, Lanes& z) {
   const Lanes r0 = at(q, off[0]), r1 = at(q, off[1]), r2 = at(q, off[2]), r3 = at(q, off[3]);
-  const Lanes t0 = __builtin_shuffle(r0, r1, LaneIndex{0, 4, 2, 6});  // x0 x1 z0 z1
-  const Lanes t1 = __builtin_shuffle(r0, r1, LaneIndex{1, 5, 3, 7});  // y0 y1 .  .
-  const Lanes t2 = __builtin_shuffle(r2, r3, LaneIndex{0, 4, 2, 6});  // x2 x3 z2 z3
-  const Lanes t3 = __builtin_shuffle(r2, r3, LaneIndex{1, 5, 3, 7});  // y2 y3 .  .
-  x = __builtin_shuffle(t0, t2, LaneIndex{0, 1, 4, 5});
-  y = __builtin_shuffle(t1, t3, LaneIndex{0, 1, 4, 5});
-  z = __builtin_shuffle(t0, t2, LaneIndex{2, 3, 6, 7});
+  const Lanes t0 = RBCX_SHUFFLE(r0, r1, 0, 4, 2, 6);  // x0 x1 z0 z1
+  const Lanes t1 = RBCX_SHUFFLE(r0, r1, 1, 5, 3, 7);  // y0 y1 .  .
+  const Lanes t2 = RBCX_SHUFFLE(r2, r3, 0, 4, 2, 6);  // x2 x3 z2 z3
+  const Lanes t3 = RBCX_SHUFFLE(r2, r3, 1, 5, 3, 7);  // y2 y3 .  .
+  x = RBCX_SHUFFLE(t0, t2, 0, 1, 4, 5);
+  y = RBCX_SHUFFLE(t1, t3, 0, 1, 4, 5);
+  z = RBCX_SHUFFLE(t0, t2, 2, 3, 6, 7);
 }
 [[gnu::always_inline]] inline void gather(const Lanes* q, const NodeOffset (&off)[1], double& x, double& y, double& z) {
   const Lanes& r = at(q, off[0]);
@@ -81,14 +89,14 @@ inline int node_of(NodeOffset o) { return static_cast<int>(o / sizeof(Lanes)); }
 // The inverse: the quad (x[l], y[l], z[l], 0) of each lane l, to be added to its node.
 [[gnu::always_inline]] inline void quads_of(Lanes x, Lanes y, Lanes z, Lanes (&r)[4]) {
   const Lanes zero{};
-  const Lanes t0 = __builtin_shuffle(x, y, LaneIndex{0, 4, 2, 6});     // x0 y0 x2 y2
-  const Lanes t1 = __builtin_shuffle(x, y, LaneIndex{1, 5, 3, 7});     // x1 y1 x3 y3
-  const Lanes t2 = __builtin_shuffle(z, zero, LaneIndex{0, 4, 2, 6});  // z0 0 z2 0
-  const Lanes t3 = __builtin_shuffle(z, zero, LaneIndex{1, 5, 3, 7});  // z1 0 z3 0
-  r[0] = __builtin_shuffle(t0, t2, LaneIndex{0, 1, 4, 5});
-  r[1] = __builtin_shuffle(t1, t3, LaneIndex{0, 1, 4, 5});
-  r[2] = __builtin_shuffle(t0, t2, LaneIndex{2, 3, 6, 7});
-  r[3] = __builtin_shuffle(t1, t3, LaneIndex{2, 3, 6, 7});
+  const Lanes t0 = RBCX_SHUFFLE(x, y, 0, 4, 2, 6);     // x0 y0 x2 y2
+  const Lanes t1 = RBCX_SHUFFLE(x, y, 1, 5, 3, 7);     // x1 y1 x3 y3
+  const Lanes t2 = RBCX_SHUFFLE(z, zero, 0, 4, 2, 6);  // z0 0 z2 0
+  const Lanes t3 = RBCX_SHUFFLE(z, zero, 1, 5, 3, 7);  // z1 0 z3 0
+  r[0] = RBCX_SHUFFLE(t0, t2, 0, 1, 4, 5);
+  r[1] = RBCX_SHUFFLE(t1, t3, 0, 1, 4, 5);
+  r[2] = RBCX_SHUFFLE(t0, t2, 2, 3, 6, 7);
+  r[3] = RBCX_SHUFFLE(t1, t3, 2, 3, 6, 7);
 }
 [[gnu::always_inline]] inline void quads_of(double x, double y, double z, Lanes (&r)[1]) { r[0] = Lanes{x, y, z, 0.0}; }
 

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "membrane/shapes.hpp"
+#include "scene/toml_text.hpp"
 
 namespace rbcx::scene {
 
@@ -77,6 +78,8 @@ void apply_override(toml::table& root, const std::string& o, const Scene& s) {
     throw SceneError(s.source + ": --set " + o + ": expected section.key=value, e.g. flow.G=0.01");
   const std::string section = o.substr(0, dot), key = o.substr(dot + 1, eq - dot - 1), value = o.substr(eq + 1);
   toml::table parsed;
+  if (const auto bad = check_toml_text(value))
+    throw SceneError(s.source + ": --set " + o + ": " + bad->what + " (column " + std::to_string(bad->column) + ")");
   try {
     parsed = toml::parse("v = " + value);
   } catch (const toml::parse_error&) {
@@ -145,6 +148,8 @@ Scene parse(const std::string& text, const std::string& source, const std::vecto
   Scene s;
   s.source = source;
   toml::table root;
+  if (const auto bad = check_toml_text(text))
+    throw SceneError(source + ":" + std::to_string(bad->line) + ":" + std::to_string(bad->column) + ": " + bad->what);
   try {
     root = toml::parse(text, source);
   } catch (const toml::parse_error& e) {

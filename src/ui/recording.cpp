@@ -1,5 +1,7 @@
 #include "ui/recording.hpp"
 
+#include "scene/toml_text.hpp"
+
 #include <toml++/toml.h>
 
 #include <algorithm>
@@ -105,6 +107,8 @@ Recording load_recording(const std::string& path, const std::string& preset) {
   std::stringstream buf;
   buf << in.rdbuf();
   toml::table root;
+  if (const auto bad = scene::check_toml_text(buf.str()))
+    throw RecordingError(path + ":" + std::to_string(bad->line) + ":" + std::to_string(bad->column) + ": " + bad->what);
   try {
     root = toml::parse(buf.str(), path);
   } catch (const toml::parse_error& e) {

@@ -167,3 +167,49 @@ TEST(ResultsReader, RejectsFilesThatAreNotRbcxResults) {
   }
   fs::remove_all(dir);
 }
+
+// Attributes of another size than the layout's (an array where one number or three integers
+// belong) are a clear error, not a read past the end of the value (found by scripts/fuzz).
+TEST(ResultsReader, AttributesOfTheWrongSizeAreErrorsNotOverruns) {
+  const fs::path dir = fs::temp_directory_path() / "rbcx_reader_attr_size";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string path = (dir / "results.h5").string();
+  membrane::CellSpec s;
+  s.level = 1;
+  const membrane::Cell c = membrane::make_cell(s);
+  {
+    io::RunInfo info;
+    info.rbcx_version = "test";
+    io::ResultsWriter w(path, info, c.mesh);
+    w.snapshot(0.0, c.mesh.nodes);
+    w.finish();
+  }
+  {
+    hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    for (const char* name : {"lattice_shape", "G", "regime"}) H5Adelete(f, name);
+    const hsize_t five = 5;
+    hid_t sp = H5Screate_simple(1, &five, nullptr);
+    const int ints[5] = {1, 2, 3, 4, 5};
+    const double doubles[5] = {1, 2, 3, 4, 5};
+    hid_t a = H5Acreate2(f, "lattice_shape", H5T_NATIVE_INT, sp, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, H5T_NATIVE_INT, ints);
+    H5Aclose(a);
+    a = H5Acreate2(f, "G", H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, H5T_NATIVE_DOUBLE, doubles);
+    H5Aclose(a);
+    hid_t t = H5Tcopy(H5T_C_S1);
+    H5Tset_size(t, 4);
+    a = H5Acreate2(f, "regime", t, sp, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, t, "abc\0def\0ghi\0jkl\0mno");
+    H5Aclose(a);
+    H5Tclose(t);
+    H5Sclose(sp);
+    H5Fclose(f);
+  }
+  const io::ResultsReader r(path);
+  EXPECT_THROW(r.lattice_edge(), std::runtime_error);
+  EXPECT_THROW(r.attribute("G"), std::runtime_error);
+  EXPECT_EQ(r.text_attribute("regime"), "");
+  fs::remove_all(dir);
+}

@@ -129,6 +129,20 @@ TEST(Scene, EffectsFollowTheContentAndTheMaskWins) {
   EXPECT_THAT(s.warnings[0], HasSubstr("does not use anyway"));
 }
 
+// Text toml++ 3.3 would take into undefined behaviour (found by scripts/fuzz) is refused first
+// with line and column: non-ASCII characters outside strings and comments, NUL bytes. Inside
+// strings and comments they are fine; "[~cell]" (toml++'s debug assertion) is a clean error.
+TEST(Scene, TextOutsideTomlIsRefusedWithItsPlace) {
+  EXPECT_THAT(error_of("[cell]\nshape = \"sphere\" \xc3\xa9\n"), HasSubstr("test.toml:2:18: a non-ASCII character"));
+  EXPECT_THAT(error_of("\xef\xbb\xaf" "domase_se_tio "), HasSubstr("test.toml:1:1: a non-ASCII character"));
+  EXPECT_THAT(error_of(std::string("[cell]\nC = 1\0\n", 13)), HasSubstr("test.toml:2:6: a NUL byte"));
+  EXPECT_THAT(error_of("[~cell]\n"), HasSubstr("test.toml:1:2"));
+  EXPECT_NO_THROW(scene::parse("# caf\xc3\xa9\n[cell]\nshape = \"sphere\" # \xc3\xa9\n[run]\n", "t.toml"));
+  const scene::Scene s = scene::parse("[cell]\nshape = 'sphere'\n", "t.toml", {"cell.law=\"neo-hookean\""});
+  EXPECT_EQ(s.law, "neo-hookean");
+  EXPECT_THAT(error_of("", {"cell.law=\xc3\xa9"}), HasSubstr("a non-ASCII character"));
+}
+
 TEST(Scene, ResolvedSceneRoundTripsThroughToml) {
   const scene::Scene a = scene::parse("[cell]\nshape = \"sphere\"\nC = 10\n[flow]\nG = 0.05\n", "t", {"run.t_end=3"});
   const scene::Scene b = scene::parse(scene::to_toml(a), "round-trip");
