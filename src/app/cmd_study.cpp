@@ -23,6 +23,7 @@
 #include "app/commands.hpp"
 #include "app/cost_model_file.hpp"
 #include "app/study_rows.hpp"
+#include "coupling/delta.hpp"
 #include "io/results_reader.hpp"
 #include "membrane/mesh.hpp"
 #include "render/png.hpp"
@@ -130,7 +131,7 @@ Options parse_options(int argc, char** argv) {
       throw UsageError{"study", "--precisions takes double and single, got '" + p + "'"};
   for (std::string& k : o.kernels) {
     if (k == "2" || k == "3" || k == "4") k += "-point";
-    if (k != "2-point" && k != "3-point" && k != "4-point")
+    if (!find_name(coupling::kernel_names, k))
       throw UsageError{"study", "--kernels takes 2, 3 and 4 (points of the delta kernel), got '" + k + "'"};
   }
   for (const std::string& r : o.resolutions) {

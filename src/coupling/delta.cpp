@@ -5,19 +5,10 @@
 namespace rbcx::coupling {
 
 Kernel parse_kernel(const std::string& n) {
-  if (n == "2-point") return Kernel::two_point;
-  if (n == "3-point") return Kernel::three_point;
-  if (n == "4-point") return Kernel::four_point;
-  throw std::invalid_argument("unknown delta kernel \"" + n + "\"; allowed: \"2-point\", \"3-point\", \"4-point\"");
+  if (const auto k = find_name(kernel_names, n)) return *k;
+  throw std::invalid_argument("unknown delta kernel \"" + n + "\"; allowed: " + name_list(kernel_names));
 }
 
-const char* name(Kernel k) {
-  switch (k) {
-    case Kernel::two_point: return "2-point";
-    case Kernel::three_point: return "3-point";
-    case Kernel::four_point: return "4-point";
-  }
-  return "?";
-}
+const char* name(Kernel k) { return name_of(kernel_names, k); }
 
 }  // namespace rbcx::coupling

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <string>
 
+#include "common/names.hpp"
+
 namespace rbcx::coupling {
 
 enum class Kernel {
@@ -14,7 +16,12 @@ enum class Kernel {
   four_point,   // Peskin 2002
 };
 
-Kernel parse_kernel(const std::string& name);  // "2-point" | "3-point" | "4-point"
+inline constexpr Name<Kernel> kernel_names[] = {
+    {Kernel::two_point, "2-point", "2-point", "linear hat, the seed's eq. 10"},
+    {Kernel::three_point, "3-point", "3-point", "Roma, Peskin & Berger 1999"},
+    {Kernel::four_point, "4-point", "4-point", "Peskin 2002 (default)"},
+};
+Kernel parse_kernel(const std::string& name);  // throws std::invalid_argument naming the allowed
 const char* name(Kernel k);
 
 // Half-width of the support in lattice spacings: phi(r) = 0 for |r| >= support.

@@ -8,7 +8,7 @@
 
 namespace rbcx::lattice {
 
-const char* name(Collision c) { return c == Collision::bgk ? "bgk" : "trt"; }
+const char* name(Collision c) { return name_of(collision_names, c); }
 const char* name(Forcing f) { return f == Forcing::guo ? "guo" : "luo"; }
 
 namespace {

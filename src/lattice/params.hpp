@@ -3,12 +3,18 @@
 // Conversion from the dimensionless scene inputs (G, Re, R) happens elsewhere, once.
 #include <string>
 
+#include "common/names.hpp"
+
 namespace rbcx::lattice {
 
 // Collision operator. BGK is the seed's eq. 1; TRT relaxes the odd (antisymmetric) part with
 // its own rate so that Lambda = (tau+ - 1/2)(tau- - 1/2) is fixed (Ginzburg's "magic" value 3/16
 // puts half-way bounce-back walls exactly half-way for every tau).
 enum class Collision { bgk, trt };
+inline constexpr Name<Collision> collision_names[] = {
+    {Collision::bgk, "bgk", "BGK", "single relaxation time, the seed's eq. 1"},
+    {Collision::trt, "trt", "TRT", "two relaxation times, magic Lambda = 3/16 (default)"},
+};
 
 // Body-force scheme. Guo, Zheng & Shi (PRE 65, 046308, 2002) with u = (sum c f + F/2) / rho is
 // second-order accurate and the default; Luo's source term 3 w_i c_i.F with u = sum c f / rho is the

@@ -11,19 +11,11 @@
 namespace rbcx::membrane {
 
 BendingModel parse_bending_model(const std::string& n) {
-  std::string allowed;
-  for (const BendingModelInfo& m : bending_models) {
-    if (n == m.name) return m.model;
-    allowed += std::string(allowed.empty() ? "" : ", ") + "\"" + m.name + "\"";
-  }
-  throw std::invalid_argument("unknown bending model \"" + n + "\"; allowed: " + allowed);
+  if (const auto m = find_name(bending_models, n)) return *m;
+  throw std::invalid_argument("unknown bending model \"" + n + "\"; allowed: " + name_list(bending_models));
 }
 
-const char* name(BendingModel m) {
-  for (const BendingModelInfo& i : bending_models)
-    if (i.model == m) return i.name;
-  return "?";
-}
+const char* name(BendingModel m) { return name_of(bending_models, m); }
 
 double Bending::add_forces(const Points& x, Points& f) const {
   return add_through_quads(x, f, xq_, fq_, [this](const NodeQuads& xq, NodeQuads& fq) { return add_forces(xq, fq); });

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "common/names.hpp"
 #include "membrane/lanes.hpp"
 #include "membrane/mesh.hpp"
 
@@ -17,15 +18,10 @@ namespace rbcx::membrane {
 
 enum class BendingModel { helfrich, dihedral };
 
-// The one list of models: enum, scene name, what it is (for errors, the panel and the README).
-struct BendingModelInfo {
-  BendingModel model;
-  const char* name;
-  const char* what;
-};
-inline constexpr BendingModelInfo bending_models[] = {
-    {BendingModel::helfrich, "helfrich", "Helfrich energy on Juelicher's edge mean curvature"},
-    {BendingModel::dihedral, "dihedral", "Kantor-Nelson dihedral angles, kb = 2 kappa / sqrt(3)"},
+// The one list of models: enum, scene name, label, what it is (errors, the panel, the README).
+inline constexpr Name<BendingModel> bending_models[] = {
+    {BendingModel::helfrich, "helfrich", "Helfrich", "Helfrich energy on Juelicher's edge mean curvature"},
+    {BendingModel::dihedral, "dihedral", "dihedral", "Kantor-Nelson dihedral angles, kb = 2 kappa / sqrt(3)"},
 };
 // Throws std::invalid_argument naming the allowed names.
 BendingModel parse_bending_model(const std::string& name);

@@ -9,17 +9,18 @@ namespace rbcx::membrane {
 ElasticLaw make_law(const std::string& name, double Es, double C) {
   if (!(Es > 0.0) || !std::isfinite(Es))
     throw std::invalid_argument("membrane modulus Es must be a positive number, got " + std::to_string(Es));
-  if (name == "skalak") {
+  const auto kind = find_name(law_names, name);
+  if (!kind) throw std::invalid_argument("unknown membrane law \"" + name + "\"; allowed: " + name_list(law_names));
+  if (*kind == LawKind::skalak) {
     if (!(C > 0.0) || !std::isfinite(C))
       throw std::invalid_argument("cell.C (Skalak area coefficient) must be > 0, got " + std::to_string(C));
     return Skalak{Es, C};
   }
-  if (name == "neo-hookean") return NeoHookean{Es};
-  throw std::invalid_argument("unknown membrane law \"" + name + "\"; allowed: \"skalak\", \"neo-hookean\"");
+  return NeoHookean{Es};
 }
 
 const char* law_name(const ElasticLaw& law) {
-  return std::holds_alternative<Skalak>(law) ? "skalak" : "neo-hookean";
+  return name_of(law_names, std::holds_alternative<Skalak>(law) ? LawKind::skalak : LawKind::neo_hookean);
 }
 
 ElasticElement elastic_element(const Points& nodes, const Triangle& t) {

@@ -17,6 +17,8 @@
 #include <variant>
 #include <vector>
 
+#include "common/names.hpp"
+
 #include "membrane/gather.hpp"
 #include "membrane/mesh.hpp"
 
@@ -50,10 +52,15 @@ struct NeoHookean {
   double Es;
 };
 
-// Adding a law: a struct here, an evaluate() overload and an entry in make_law().
+// Adding a law: a struct here, an evaluate() overload, an entry in law_names and make_law().
 using ElasticLaw = std::variant<Skalak, NeoHookean>;
 
 // "skalak" | "neo-hookean"; C is used by Skalak only. Throws std::invalid_argument.
+enum class LawKind { skalak, neo_hookean };
+inline constexpr Name<LawKind> law_names[] = {
+    {LawKind::skalak, "skalak", "Skalak", "Skalak et al. 1973 with area coefficient cell.C (seed eq. 6)"},
+    {LawKind::neo_hookean, "neo-hookean", "neo-Hookean", "the thin-shell neo-Hookean law (capsule validations)"},
+};
 ElasticLaw make_law(const std::string& name, double Es, double C);
 const char* law_name(const ElasticLaw& law);
 

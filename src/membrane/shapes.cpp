@@ -9,20 +9,11 @@
 namespace rbcx::membrane {
 
 Shape parse_shape(const std::string& n) {
-  if (n == "sphere") return Shape::sphere;
-  if (n == "biconcave") return Shape::biconcave;
-  if (n == "spheroid") return Shape::spheroid;
-  throw std::invalid_argument("unknown cell shape \"" + n + "\"; allowed: \"biconcave\", \"sphere\", \"spheroid\"");
+  if (const auto s = find_name(shape_names, n)) return *s;
+  throw std::invalid_argument("unknown cell shape \"" + n + "\"; allowed: " + name_list(shape_names));
 }
 
-const char* name(Shape s) {
-  switch (s) {
-    case Shape::sphere: return "sphere";
-    case Shape::biconcave: return "biconcave";
-    case Shape::spheroid: return "spheroid";
-  }
-  return "?";
-}
+const char* name(Shape s) { return name_of(shape_names, s); }
 
 Points evans_fung(const Points& u, double R0) {
   Points x(3, u.cols());

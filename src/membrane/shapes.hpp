@@ -7,12 +7,19 @@
 // z, so theta0 = 0 lies flat along the flow and 90 deg stands across it (seed Figs. 5 and 16).
 #include <string>
 
+#include "common/names.hpp"
+
 #include "membrane/mesh.hpp"
 
 namespace rbcx::membrane {
 
 enum class Shape { sphere, biconcave, spheroid };
-Shape parse_shape(const std::string& name);  // "sphere" | "biconcave" | "spheroid"
+inline constexpr Name<Shape> shape_names[] = {
+    {Shape::biconcave, "biconcave", "biconcave disc", "the Evans-Fung red cell shape (seed eq. 5)"},
+    {Shape::sphere, "sphere", "sphere", "a spherical capsule (validation)"},
+    {Shape::spheroid, "spheroid", "spheroid", "an oblate spheroid of cell.aspect (Jeffery's orbits)"},
+};
+Shape parse_shape(const std::string& name);  // throws std::invalid_argument naming the allowed
 const char* name(Shape s);
 
 // Evans-Fung coefficients (seed eq. 5; Evans & Fung 1972).

@@ -177,21 +177,19 @@ Scene parse(const std::string& text, const std::string& source, const std::vecto
   }
 
   auto get = [&](const char* sec, const char* key) -> const toml::node* { return root[sec][key].node(); };
-  if (auto n = get("cell", "shape")) s.shape = choice(s, *n, "cell.shape", {"biconcave", "sphere", "spheroid"});
+  if (auto n = get("cell", "shape")) s.shape = choice(s, *n, "cell.shape", names(membrane::shape_names));
   if (auto n = get("cell", "aspect")) {
     s.aspect = number(s, *n, "cell.aspect");
     if (!(s.aspect > 0.0 && s.aspect <= 1.0)) fail(s, *n, "cell.aspect", "must be in (0, 1], got " + std::to_string(s.aspect));
   }
-  if (auto n = get("cell", "law")) s.law = choice(s, *n, "cell.law", {"skalak", "neo-hookean"});
+  if (auto n = get("cell", "law")) s.law = choice(s, *n, "cell.law", names(membrane::law_names));
   if (auto n = get("cell", "C")) s.C = positive(s, *n, "cell.C");
   if (auto n = get("cell", "bending")) {
     s.bending = number(s, *n, "cell.bending");
     if (!(s.bending >= 0.0)) fail(s, *n, "cell.bending", "must be >= 0 (kappa / (Es R^2)), got " + std::to_string(s.bending));
   }
   if (auto n = get("cell", "bending_model")) {
-    std::vector<std::string> names;
-    for (const auto& m : membrane::bending_models) names.emplace_back(m.name);
-    s.bending_model = choice(s, *n, "cell.bending_model", names);
+    s.bending_model = choice(s, *n, "cell.bending_model", names(membrane::bending_models));
   }
   if (auto n = get("cell", "spontaneous_curvature")) {
     s.spontaneous_curvature = number(s, *n, "cell.spontaneous_curvature");
@@ -240,8 +238,8 @@ Scene parse(const std::string& text, const std::string& source, const std::vecto
       s.resolution_match = false;
     }
   }
-  if (auto n = get("domain", "kernel")) s.kernel = choice(s, *n, "domain.kernel", {"2-point", "3-point", "4-point"});
-  if (auto n = get("domain", "collision")) s.collision = choice(s, *n, "domain.collision", {"bgk", "trt"});
+  if (auto n = get("domain", "kernel")) s.kernel = choice(s, *n, "domain.kernel", names(coupling::kernel_names));
+  if (auto n = get("domain", "collision")) s.collision = choice(s, *n, "domain.collision", names(lattice::collision_names));
   if (auto n = get("domain", "precision")) s.precision = choice(s, *n, "domain.precision", {"double", "single"});
   if (auto n = get("domain", "tau")) {
     s.tau = number(s, *n, "domain.tau");
@@ -327,8 +325,8 @@ Scene with_mesh_level(const Scene& s, int level) {
 }
 
 Scene with_kernel(const Scene& s, const std::string& kernel) {
-  if (kernel != "2-point" && kernel != "3-point" && kernel != "4-point")
-    refuse(s, "domain.kernel", "must be one of 2-point, 3-point, 4-point, got \"" + kernel + "\"");
+  if (!find_name(coupling::kernel_names, kernel))
+    refuse(s, "domain.kernel", "must be one of " + name_list(coupling::kernel_names) + ", got \"" + kernel + "\"");
   Scene n = s;
   n.kernel = kernel;
   resolve(n, false);
@@ -399,7 +397,7 @@ sim::RunSetup run_setup(const Scene& s) {
   // the membrane modulus through the reference shear rate, which t* still counts.
   r.shear = sim::has(s.effects, sim::Effect::shear);
   r.kernel = coupling::parse_kernel(s.kernel);
-  r.collision = s.collision == "bgk" ? lattice::Collision::bgk : lattice::Collision::trt;
+  r.collision = *find_name(lattice::collision_names, s.collision);
   r.single = s.precision == "single";
   return r;
 }

@@ -3,11 +3,14 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <array>
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
 
+#include "coupling/delta.hpp"
 #include "sim/effects.hpp"
+#include "view/colour.hpp"
 
 namespace rbcx::ui {
 
@@ -29,9 +32,22 @@ namespace {
 // Mesh levels with their node counts, as the combo lists them.
 const char* mesh_items[] = {"level 0 (12 nodes)",   "level 1 (42 nodes)",   "level 2 (162 nodes)",
                             "level 3 (642 nodes)",  "level 4 (2562 nodes)", "level 5 (10242 nodes)"};
-const char* kernel_items[] = {"2-point", "3-point", "4-point"};
+// The combos' items are the name tables' labels (common/names.hpp), in table order.
+template <class E, std::size_t N>
+std::array<const char*, N> labels(const Name<E> (&t)[N]) {
+  std::array<const char*, N> a{};
+  for (std::size_t i = 0; i < N; ++i) a[i] = t[i].label;
+  return a;
+}
+template <class E, std::size_t N>
+int index_of(const Name<E> (&t)[N], const std::string& v) {
+  for (std::size_t i = 0; i < N; ++i)
+    if (v == t[i].name) return static_cast<int>(i);
+  return 0;
+}
+const auto kernel_items = labels(coupling::kernel_names);
+const auto colour_items = labels(view::node_scalar_names);
 const char* view_items[] = {"3d", "profile"};
-const char* colour_items[] = {"none", "tension", "area", "height"};
 
 int index_of(const char* const* items, int n, const std::string& v) {
   for (int i = 0; i < n; ++i)
@@ -64,8 +80,8 @@ void draw_panel(const run::Frame& f, const PanelView& v, int W, int H) {
   ImGui::Text("Re = %.3g", sc.Re);
   float bend = static_cast<float>(sc.bending);
   ImGui::SliderFloat("bending", &bend, 0.0f, 0.1f, "%.4f");
-  int kernel = index_of(kernel_items, 3, sc.kernel);
-  ImGui::Combo("kernel", &kernel, kernel_items, 3);
+  int kernel = index_of(coupling::kernel_names, sc.kernel);
+  ImGui::Combo("kernel", &kernel, kernel_items.data(), static_cast<int>(kernel_items.size()));
   ImGui::TextUnformatted("effects");
   // Two per row, in the order of the effect table; the second column starts past the widest
   // left-hand label (half the panel cut "volume_constraint" short).
@@ -82,9 +98,9 @@ void draw_panel(const run::Frame& f, const PanelView& v, int W, int H) {
     if (column++ % 2) ImGui::SameLine(second);
     ImGui::Checkbox(e.name, &on);
   }
-  int view = index_of(view_items, 2, v.view), colour = index_of(colour_items, 4, v.colour);
+  int view = index_of(view_items, 2, v.view), colour = index_of(view::node_scalar_names, v.colour);
   ImGui::Combo("view", &view, view_items, 2);
-  ImGui::Combo("colour map", &colour, colour_items, 4);
+  ImGui::Combo("colour map", &colour, colour_items.data(), static_cast<int>(colour_items.size()));
   ImGui::Button(v.paused ? "Play" : "Pause");
   ImGui::SameLine();
   ImGui::Button("Reset");

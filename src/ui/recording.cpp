@@ -1,6 +1,8 @@
 #include "ui/recording.hpp"
 
 #include "scene/toml_text.hpp"
+#include "view/colour.hpp"
+#include "view/views.hpp"
 
 #include <toml++/toml.h>
 
@@ -95,8 +97,8 @@ void overrides(const Ctx& c, const toml::table& t, const std::string& prefix, st
   }
 }
 
-const std::vector<std::string> views = {"3d", "profile"}, colours = {"none", "tension", "area", "height"},
-                               flows = {"lab", "disturbance", "off"};
+const std::vector<std::string> views = {"3d", "profile"}, colours = names(view::node_scalar_names),
+                               flows = names(view::flow_names);
 
 }  // namespace
 

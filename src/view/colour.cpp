@@ -10,28 +10,13 @@
 namespace rbcx::view {
 
 NodeScalar parse_node_scalar(const std::string& n) {
-  for (NodeScalar s : {NodeScalar::none, NodeScalar::tension, NodeScalar::area, NodeScalar::height})
-    if (n == name(s)) return s;
-  throw std::invalid_argument("unknown colour map '" + n + "': allowed are none, tension, area, height");
+  if (const auto s = find_name(node_scalar_names, n)) return *s;
+  throw std::invalid_argument("unknown colour map '" + n + "': allowed are " + name_list(node_scalar_names, false));
 }
 
-const char* name(NodeScalar s) {
-  switch (s) {
-    case NodeScalar::tension: return "tension";
-    case NodeScalar::area: return "area";
-    case NodeScalar::height: return "height";
-    default: return "none";
-  }
-}
+const char* name(NodeScalar s) { return name_of(node_scalar_names, s); }
 
-const char* legend(NodeScalar s) {
-  switch (s) {
-    case NodeScalar::tension: return "principal tension T1 / Es";
-    case NodeScalar::area: return "area strain A/A0 - 1";
-    case NodeScalar::height: return "z / R";
-    default: return "";
-  }
-}
+const char* legend(NodeScalar s) { return s == NodeScalar::none ? "" : entry(node_scalar_names, s).help; }
 
 std::vector<double> node_scalar(const Snapshot& s, NodeScalar what) {
   const int n = static_cast<int>(s.positions.cols());

@@ -6,9 +6,17 @@
 #include "view/frame.hpp"
 #include "view/snapshot.hpp"
 
+#include "common/names.hpp"
+
 namespace rbcx::view {
 
 enum class NodeScalar { none, tension, area, height };
+inline constexpr Name<NodeScalar> node_scalar_names[] = {
+    {NodeScalar::none, "none", "none", "plain membrane"},
+    {NodeScalar::tension, "tension", "tension", "principal tension T1 / Es"},
+    {NodeScalar::area, "area", "area", "area strain A/A0 - 1"},
+    {NodeScalar::height, "height", "height", "z / R"},
+};
 // "none" | "tension" | "area" | "height"; throws std::invalid_argument naming the allowed names.
 NodeScalar parse_node_scalar(const std::string& name);
 const char* name(NodeScalar s);

@@ -13,10 +13,8 @@
 namespace rbcx::view {
 
 Flow parse_flow(const std::string& n) {
-  if (n == "off") return Flow::off;
-  if (n == "lab") return Flow::lab;
-  if (n == "disturbance") return Flow::disturbance;
-  throw std::invalid_argument("unknown streamline mode '" + n + "': allowed are off, lab, disturbance");
+  if (const auto f = find_name(flow_names, n)) return *f;
+  throw std::invalid_argument("unknown streamline mode '" + n + "': allowed are " + name_list(flow_names, false));
 }
 
 Axes profile_axes(const ViewOptions& o, Eigen::Vector2f min, Eigen::Vector2f max, float size);

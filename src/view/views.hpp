@@ -12,10 +12,17 @@
 #include "view/frame.hpp"
 #include "view/snapshot.hpp"
 
+#include "common/names.hpp"
+
 namespace rbcx::view {
 
 enum class Flow { off, lab, disturbance };
-Flow parse_flow(const std::string& name);  // "off" | "lab" | "disturbance"
+inline constexpr Name<Flow> flow_names[] = {
+    {Flow::off, "off", "off", "no streamlines"},
+    {Flow::lab, "lab", "lab", "streamlines of the flow in the lab frame"},
+    {Flow::disturbance, "disturbance", "disturbance", "streamlines of u minus the imposed shear"},
+};
+Flow parse_flow(const std::string& name);  // throws std::invalid_argument naming the allowed
 
 struct ViewOptions {
   int width = 1280, height = 720;

@@ -38,7 +38,7 @@ TEST(Bending, DihedralAngleIsPositiveWhereConvex) {
 }
 
 TEST(Bending, ModelNamesRoundTripAndUnknownNamesSayWhatIsAllowed) {
-  for (const BendingModelInfo& m : bending_models) EXPECT_EQ(parse_bending_model(m.name), m.model);
+  for (const auto& m : bending_models) EXPECT_EQ(parse_bending_model(m.name), m.value);
   try {
     parse_bending_model("kantor");
     FAIL() << "no error";

@@ -143,6 +143,19 @@ TEST(Scene, TextOutsideTomlIsRefusedWithItsPlace) {
   EXPECT_THAT(error_of("", {"cell.law=\xc3\xa9"}), HasSubstr("a non-ASCII character"));
 }
 
+// One name table per enum (common/names.hpp): every name parses back to its value, and the scene's
+// error for a wrong one lists them all, from the same table.
+TEST(Scene, NameTablesParseBackAndListEveryName) {
+  for (const auto& n : membrane::shape_names) EXPECT_EQ(membrane::parse_shape(n.name), n.value);
+  for (const auto& n : coupling::kernel_names) EXPECT_EQ(coupling::parse_kernel(n.name), n.value);
+  for (const auto& n : membrane::bending_models) EXPECT_EQ(membrane::parse_bending_model(n.name), n.value);
+  for (const auto& n : membrane::law_names) EXPECT_STREQ(membrane::law_name(membrane::make_law(n.name, 1.0, 1.0)), n.name);
+  for (const auto& n : lattice::collision_names) EXPECT_STREQ(lattice::name(n.value), n.name);
+  EXPECT_THAT(error_of("[domain]\nkernel = \"5-point\"\n"), HasSubstr(name_list(coupling::kernel_names)));
+  EXPECT_THAT(error_of("[cell]\nshape = \"cube\"\n"), HasSubstr(name_list(membrane::shape_names)));
+  EXPECT_THAT(error_of("[domain]\ncollision = \"mrt\"\n"), HasSubstr(name_list(lattice::collision_names)));
+}
+
 TEST(Scene, ResolvedSceneRoundTripsThroughToml) {
   const scene::Scene a = scene::parse("[cell]\nshape = \"sphere\"\nC = 10\n[flow]\nG = 0.05\n", "t", {"run.t_end=3"});
   const scene::Scene b = scene::parse(scene::to_toml(a), "round-trip");
