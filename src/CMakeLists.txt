@@ -126,7 +126,8 @@ rbcx_target_defaults(rbcx_render)
 # solver-thread session with its command queue and frame hand-over. No GL, no files.
 add_library(rbcx_run STATIC
   run/runner.cpp
-  run/session.cpp)
+  run/session.cpp
+  run/snapshot_of.cpp)
 target_include_directories(rbcx_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rbcx_run PUBLIC rbcx_scene rbcx_view Threads::Threads)
 rbcx_target_defaults(rbcx_run)

@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "io/results_reader.hpp"
-#include "sim/slice.hpp"
+#include "run/snapshot_of.hpp"
 
 namespace rbcx::app {
 
@@ -68,17 +68,15 @@ void RunOutput::sample(const sim::Simulation& run, const sim::Diagnostics& d, bo
   row.wall_seconds = wall();
   writer_->append(row);
   if (!snapshot) return;
-  const double centre = 0.5 * (run.units().n - 1), R = scene_.resolution;
-  const membrane::Points x = (run.positions().array() - centre) / R;
+  // The one snapshot maker (run/snapshot_of.hpp): positions in R about the box centre, the slice
+  // in gammadot R.
+  const view::Snapshot snap = run::snapshot_of(run, scene_, d, slices_);
   if (!slices_) {
-    writer_->snapshot(d.t_star, x);
+    writer_->snapshot(d.t_star, snap.positions);
     return;
   }
   ++slices_written_;
-  // Lattice velocities to units of gammadot R: the edge where units change.
-  sim::VelocitySlice v = run.visit_lattice([](const auto& l) { return sim::centre_slice(l); });
-  for (double& c : v.u) c /= run.units().gammadot * R;
-  writer_->snapshot(d.t_star, x, v.u.data());
+  writer_->snapshot(d.t_star, snap.positions, snap.flow.u.data());
 }
 
 void RunOutput::progress(const sim::Simulation& run) { writer_->progress(run.steps(), wall()); }

@@ -4,8 +4,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "run/snapshot_of.hpp"
 #include "sim/cost.hpp"
-#include "sim/slice.hpp"
 #include "sim/watchdog.hpp"
 
 namespace rbcx::run {
@@ -131,30 +131,10 @@ Frame Session::make_frame(long index) {
   f.t_end = t_end_;
   f.steps = sim.steps();
   const sim::Diagnostics d = sim.diagnostics();
-  const sim::LatticeUnits& u = sim.units();
-  const double c = 0.5 * (u.n - 1), R = sc.resolution;
-  view::Snapshot& s = f.snapshot;
-  s.t_star = f.t_star;
-  s.G = sc.G;
-  s.C = sc.C;
-  s.D_xy = d.section.D_xy;
-  s.theta_deg = d.section.theta_deg;
-  s.positions = (sim.positions().array() - c) / R;
-  s.reference = sim.cell().mesh.nodes / R;
-  s.triangles = sim.cell().mesh.triangles;
-  s.marker = sim::has(sc.effects, sim::Effect::marker) ? sim.cell().marker : -1;
-  s.box = sc.box;
-  if (opt_.frame_slices && sim::has(sc.effects, sim::Effect::flow_field)) {
-    ++slices_;
-    // Lattice velocities to units of gammadot R, as in the results file.
-    sim::VelocitySlice v = sim.visit_lattice([](const auto& l) { return sim::centre_slice(l); });
-    for (double& x : v.u) x /= u.gammadot * R;
-    s.flow.nx = v.nx;
-    s.flow.ny = v.ny;
-    s.flow.h = 1.0 / R;
-    s.flow.x0 = s.flow.y0 = -c / R;
-    s.flow.u = std::move(v.u);
-  }
+  const bool slice = opt_.frame_slices && sim::has(sc.effects, sim::Effect::flow_field);
+  if (slice) ++slices_;
+  f.snapshot = snapshot_of(sim, sc, d, slice);
+  f.snapshot.t_star = f.t_star;  // the session's clock (restarts keep it running)
   f.volume_rel = d.volume_rel;
   f.area_rel = d.area_rel;
   if (t_hist_.size() >= history_points) {
@@ -168,6 +148,7 @@ Frame Session::make_frame(long index) {
   f.theta_history = theta_hist_;
   f.regime = runner_->regime();
   f.scene = runner_->scene_ptr();
+  const sim::LatticeUnits& u = sim.units();
   const double cells = std::pow(static_cast<double>(u.n), 3);
   f.model_seconds_per_step = sim::default_cost_model.seconds_per_step(
       cells, sim.cell().mesh.size(), sim::kernel_points(coupling::width(sim.setup().kernel)));

@@ -130,21 +130,19 @@ TEST(Scene, EffectsFollowTheContentAndTheMaskWins) {
 }
 
 // Text toml++ 3.3 would take into undefined behaviour (found by scripts/fuzz) is refused first
-// with line and column: non-ASCII characters outside strings and comments, NUL bytes. Inside
-// strings and comments they are fine; "[~cell]" (toml++'s debug assertion) is a clean error.
+// with line and column: non-ASCII characters anywhere but on a comment line, NUL bytes.
+// "[~cell]" (toml++'s debug assertion) is a clean error.
 TEST(Scene, TextOutsideTomlIsRefusedWithItsPlace) {
   EXPECT_THAT(error_of("[cell]\nshape = \"sphere\" \xc3\xa9\n"), HasSubstr("test.toml:2:18: a non-ASCII character"));
+  EXPECT_THAT(error_of("[cell]\nshape = \"sph\xc3\xa9re\"\n"), HasSubstr("test.toml:2:13: a non-ASCII character"));
+  EXPECT_THAT(error_of("[cell] # caf\xc3\xa9\n"), HasSubstr("test.toml:1:13: a non-ASCII character"));
   EXPECT_THAT(error_of("\xef\xbb\xaf" "domase_se_tio "), HasSubstr("test.toml:1:1: a non-ASCII character"));
   EXPECT_THAT(error_of(std::string("[cell]\nC = 1\0\n", 13)), HasSubstr("test.toml:2:6: a NUL byte"));
   EXPECT_THAT(error_of("[~cell]\n"), HasSubstr("test.toml:1:2"));
-  EXPECT_NO_THROW(scene::parse("# caf\xc3\xa9\n[cell]\nshape = \"sphere\" # \xc3\xa9\n[run]\n", "t.toml"));
-  const scene::Scene s = scene::parse("[cell]\nshape = 'sphere'\n", "t.toml", {"cell.law=\"neo-hookean\""});
-  EXPECT_EQ(s.law, "neo-hookean");
+  EXPECT_NO_THROW(scene::parse("# caf\xc3\xa9\n[cell]\n  # \xce\xb8 = 45\xc2\xb0\nshape = \"sphere\"\n", "test.toml"));
   EXPECT_THAT(error_of("", {"cell.law=\xc3\xa9"}), HasSubstr("a non-ASCII character"));
 }
 
-// One name table per enum (common/names.hpp): every name parses back to its value, and the scene's
-// error for a wrong one lists them all, from the same table.
 TEST(Scene, NameTablesParseBackAndListEveryName) {
   for (const auto& n : membrane::shape_names) EXPECT_EQ(membrane::parse_shape(n.name), n.value);
   for (const auto& n : coupling::kernel_names) EXPECT_EQ(coupling::parse_kernel(n.name), n.value);
