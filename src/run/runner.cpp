@@ -1,7 +1,7 @@
 #include "run/runner.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 namespace rbcx::run {
 
