@@ -159,11 +159,14 @@ void Simulation::run_stage(StageKind k) {
 }
 
 void Simulation::step() {
+  // One clock reading per stage boundary: each stage ends where the next starts.
   using clock = std::chrono::steady_clock;
+  auto t0 = clock::now();
   for (Stage& s : stages_) {
-    const auto t0 = clock::now();
     run_stage(s.kind);
-    s.seconds += std::chrono::duration<double>(clock::now() - t0).count();
+    const auto t1 = clock::now();
+    s.seconds += std::chrono::duration<double>(t1 - t0).count();
+    t0 = t1;
   }
 }
 
