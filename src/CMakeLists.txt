@@ -114,15 +114,18 @@ find_package(Threads REQUIRED)
 find_library(IMGUI_LIBRARY imgui REQUIRED)
 find_library(STB_LIBRARY stb REQUIRED)
 find_path(IMGUI_INCLUDE_DIR imgui.h PATH_SUFFIXES imgui REQUIRED)
+pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
 add_library(rbcx_render STATIC
   render/context_osmesa.cpp
   render/gl_program.cpp
   render/renderer.cpp
   render/png.cpp
+  render/jpeg.cpp
   render/movie.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp)
 target_include_directories(rbcx_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${IMGUI_INCLUDE_DIR})
-target_link_libraries(rbcx_render PUBLIC rbcx_view PkgConfig::OSMESA ${IMGUI_LIBRARY} ${STB_LIBRARY} Threads::Threads)
+target_link_libraries(rbcx_render PUBLIC rbcx_view PkgConfig::OSMESA ${IMGUI_LIBRARY} ${STB_LIBRARY} Threads::Threads
+                      PRIVATE PkgConfig::TURBOJPEG)
 rbcx_target_defaults(rbcx_render)
 
 # Running a scene: the one run loop (cadence of outputs, watchdog, regime, observers) and the
@@ -162,6 +165,25 @@ target_include_directories(rbcx_sweepplan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rbcx_sweepplan PRIVATE rbcx_scene tomlplusplus::tomlplusplus)
 rbcx_target_defaults(rbcx_sweepplan)
 
+# `rbcx serve`: the browser's messages (pure, fuzzed), the status JSON, and the civetweb server
+# (Debian's libcivetweb-dev, WebSocket built in). ImGui input lives here too, beside the panel.
+add_library(rbcx_serveproto STATIC
+  serve/protocol.cpp
+  serve/status.cpp)
+target_include_directories(rbcx_serveproto PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+rbcx_target_defaults(rbcx_serveproto)
+find_library(CIVETWEB_LIBRARY civetweb REQUIRED)
+find_path(CIVETWEB_INCLUDE_DIR civetweb.h REQUIRED)
+include(EmbedPage)
+rbcx_embed_page(${PROJECT_SOURCE_DIR}/assets/serve.html ${CMAKE_CURRENT_BINARY_DIR}/serve_page.cpp)
+add_library(rbcx_serve STATIC
+  serve/server.cpp
+  serve/imgui_input.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/serve_page.cpp)
+target_include_directories(rbcx_serve PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CIVETWEB_INCLUDE_DIR} ${IMGUI_INCLUDE_DIR})
+target_link_libraries(rbcx_serve PUBLIC rbcx_serveproto Threads::Threads PRIVATE ${CIVETWEB_LIBRARY})
+rbcx_target_defaults(rbcx_serve)
+
 add_executable(rbcx
   app/main.cpp
   app/cmd_bench.cpp
@@ -182,9 +204,10 @@ add_executable(rbcx
   app/cost_model_file.cpp
   app/cmd_sweep.cpp
   app/sweep_run.cpp
-  app/sweep_figures.cpp)
+  app/sweep_figures.cpp
+  app/cmd_serve.cpp)
 target_compile_definitions(rbcx PRIVATE RBCX_VERSION="${PROJECT_VERSION}" RBCX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(rbcx PRIVATE rbcx_perf rbcx_scene rbcx_io rbcx_render rbcx_ui rbcx_study rbcx_sweepplan
+target_link_libraries(rbcx PRIVATE rbcx_perf rbcx_scene rbcx_io rbcx_render rbcx_ui rbcx_study rbcx_sweepplan rbcx_serve
                       tomlplusplus::tomlplusplus)
 # The MPI runner of `rbcx sweep`, when MPI is there (scripts/deps installs OpenMPI).
 find_package(MPI COMPONENTS C)

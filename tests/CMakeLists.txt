@@ -120,6 +120,20 @@ set(RBCX_TEST_LIBS rbcx_sweepplan)
 rbcx_test(test_sweep_fast fast
   sweep/test_plan.cpp)
 
+set(RBCX_TEST_LIBS rbcx_serveproto)
+rbcx_test(test_serve_fast fast
+  serve/test_protocol.cpp)
+
+# `rbcx serve` in Debian's headless chromium, driven by Playwright (tests/browser; label
+# browser): where node and the npm package are there (scripts/test installs them).
+find_program(NODE_EXECUTABLE node)
+if(NODE_EXECUTABLE AND EXISTS ${PROJECT_SOURCE_DIR}/tests/browser/node_modules/playwright-core)
+  add_test(NAME test_serve_browser
+           COMMAND ${NODE_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/browser/serve_test.mjs $<TARGET_FILE:rbcx>
+                   ${PROJECT_SOURCE_DIR}/assets/scenes/validation_G0.2.toml ${PROJECT_BINARY_DIR}/browser)
+  set_tests_properties(test_serve_browser PROPERTIES LABELS browser TIMEOUT 600 RUN_SERIAL TRUE)
+endif()
+
 set(RBCX_TEST_LIBS rbcx_io)
 rbcx_test(test_cli_fast fast
   app/test_cli.cpp

@@ -12,6 +12,7 @@ int cmd_render(int argc, char** argv);
 int cmd_play(int argc, char** argv);
 int cmd_study(int argc, char** argv);
 int cmd_sweep(int argc, char** argv);
+int cmd_serve(int argc, char** argv);
 int cmd_default();  // `rbcx` with no arguments
 
 // Lowers the calling thread's scheduling priority (nice 10): rendering yields to the solver.

@@ -28,6 +28,8 @@ constexpr Command commands[] = {
      rbcx::app::cmd_study},
     {"sweep", "a scene over a range: `rbcx sweep SCENE --vary flow.G=log(0.0005,2.3,12)` -> run folders, sweep.h5/csv (MPI: mpirun -np N)",
      rbcx::app::cmd_sweep},
+    {"serve", "explore live from a browser: `rbcx serve [SCENE] [--port 8080]` prints a URL with a token",
+     rbcx::app::cmd_serve},
     {"bench", "measure speed: `rbcx bench lattice` (MLUPS and memory roofline)", rbcx::app::cmd_bench},
 };
 

@@ -300,6 +300,16 @@ void Renderer::draw_overlay(const view::Frame& f, const std::function<void()>& w
   glDisable(GL_SCISSOR_TEST);
 }
 
+void Renderer::ui_only(int width, int height, const std::function<void()>& widgets) {
+  ImGui::SetCurrentContext(imgui_);
+  ImGuiIO& io = ImGui::GetIO();
+  io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
+  io.DeltaTime = 1.0f / 30.0f;
+  ImGui::NewFrame();
+  if (widgets) widgets();
+  ImGui::EndFrame();
+}
+
 Image Renderer::render(const view::Frame& f, const std::function<void()>& widgets) {
   ctx_->make_current();
   resize(f.width, f.height);

@@ -29,6 +29,10 @@ class Renderer {
   // Draws the frame; `widgets` (optional) is called inside an ImGui frame to add a panel.
   // Throws std::invalid_argument for a size the GL cannot hold.
   Image render(const view::Frame& f, const std::function<void()>& widgets = {});
+  // One ImGui frame of `widgets` that draws nothing: live input (a press, then its release) needs
+  // a frame per change to be seen, and only the last one needs pixels. The ImGui context is
+  // current on this thread from construction, so the caller feeds ImGui::GetIO() beforehand.
+  void ui_only(int width, int height, const std::function<void()>& widgets);
   std::string description() const;
   // Largest frame edge this context accepts, in pixels.
   int max_size() const { return max_size_; }

@@ -38,6 +38,16 @@ class Channel {
     cv_.notify_all();
     return true;
   }
+  // The next item if there is one, without waiting. `closed` tells whether none will come.
+  bool try_take(T& out, bool* closed = nullptr) {
+    std::lock_guard<std::mutex> g(m_);
+    if (closed) *closed = closed_ && q_.empty();
+    if (q_.empty()) return false;
+    out = std::move(q_.front());
+    q_.pop_front();
+    cv_.notify_all();
+    return true;
+  }
   // No more items will come (producer) or be taken (consumer); wakes both sides.
   void close() {
     std::lock_guard<std::mutex> g(m_);

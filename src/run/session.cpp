@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "run/snapshot_of.hpp"
 #include "sim/cost.hpp"
@@ -17,6 +18,7 @@ Session::Session(std::string scene_path, std::vector<std::string> overrides, Ses
   // this the scene changes only by typed commands.
   initial_ = scene_ = scene::load(scene_path, overrides);
   t_end_ = opt_.t_end > 0 ? opt_.t_end : scene_.t_end;
+  paused_ = opt_.start_paused;
   std::stable_sort(opt_.timeline.begin(), opt_.timeline.end(),
                    [](const Command& a, const Command& b) { return a.at_t < b.at_t; });
 }
@@ -62,6 +64,17 @@ void Session::apply(const Command& c) {
   }
   if (c.kind == K::resume) {
     paused_ = false;
+    return;
+  }
+  if (c.kind == K::step) {
+    paused_ = false, step_once_ = true;
+    return;
+  }
+  if (c.kind == K::set_speed) {
+    if (!(c.value >= 0) || !std::isfinite(c.value))
+      note("refused: speed must be a number of t* per second >= 0 (0: no limit)");
+    else
+      speed_ = c.value;
     return;
   }
   if (c.kind == K::stop) {
@@ -155,6 +168,9 @@ Frame Session::make_frame(long index) {
   f.model_seconds_per_tstar = f.model_seconds_per_step * u.steps_per_tstar;
   f.notice = notice_;
   f.events.swap(events_);
+  f.paused = paused_;
+  f.speed = speed_;
+  for (const sim::Stage& st : sim.stages()) f.stages.push_back(st.name);
   return f;
 }
 
@@ -169,6 +185,11 @@ void Session::loop() {
     runner_->begin();
     auto last_wall = clock::now();
     long last_steps = 0;
+    // While paused, a frame shows the state after each batch of changes (and the start).
+    bool show_paused = paused_;
+    // The speed limit: wall clock and t* when it was last (re)set.
+    auto pace_wall = clock::now();
+    double pace_t = 0, pace_speed = 0;
     for (;;) {
       const double T = t_offset_ + runner_->simulation().t_star();
       // Timeline commands at their t*, then whatever the UI queued.
@@ -176,41 +197,83 @@ void Session::loop() {
         apply(opt_.timeline[next_timeline++]);
       {
         std::unique_lock<std::mutex> l(q_mutex_);
-        if (paused_ && queue_.empty() && !stop_) q_cv_.wait(l, [&] { return stop_ || !queue_.empty(); });
+        if (paused_ && queue_.empty() && !stop_ && !show_paused)
+          q_cv_.wait(l, [&] { return stop_ || !queue_.empty(); });
         std::vector<Command> q;
         q.swap(queue_);
         l.unlock();
         for (const Command& c : q) apply(c);
+        if (!q.empty()) show_paused = true;
       }
       if (stop_) {
         outcome = {End::stopped, "stopped"};
         break;
       }
-      if (paused_) continue;
+      if (paused_) {
+        if (show_paused) {
+          show_paused = false;
+          Frame f = make_frame(frame++);
+          // This shows the present state: the next frame is a frame interval on.
+          const double now = t_offset_ + runner_->simulation().t_star();
+          next_frame = std::floor(now / opt_.frame_every + eps) * opt_.frame_every + opt_.frame_every;
+          if (!frames_.publish(std::move(f))) {
+            outcome = {End::stopped, "no one watches"};
+            break;
+          }
+        }
+        pace_speed = -1;  // the pace starts again on resume
+        continue;
+      }
+      show_paused = false;
       const sim::Simulation& sim = runner_->simulation();
       const double now = t_offset_ + sim.t_star();
-      if (now >= next_frame - eps) {
+      // Held to speed_ t* per second: sleep off any lead over the wall clock (in slices short
+      // enough that a command or a stop is seen within 50 ms).
+      if (speed_ > 0) {
+        if (pace_speed != speed_) pace_speed = speed_, pace_wall = clock::now(), pace_t = now;
+        const double lead = (now - pace_t) / speed_ - std::chrono::duration<double>(clock::now() - pace_wall).count();
+        if (lead > 0) {
+          std::unique_lock<std::mutex> l(q_mutex_);
+          q_cv_.wait_for(l, std::chrono::duration<double>(std::min(lead, 0.05)), [&] { return stop_ || !queue_.empty(); });
+          continue;
+        }
+      } else {
+        pace_speed = 0;
+      }
+      const bool wall_due = opt_.frame_every_seconds > 0 &&
+                            std::chrono::duration<double>(clock::now() - last_wall).count() >= opt_.frame_every_seconds;
+      if (now >= next_frame - eps || wall_due) {
         Frame f = make_frame(frame++);
+        if (step_once_) f.paused = true;
         const auto w = clock::now();
         const double dt = std::chrono::duration<double>(w - last_wall).count();
         f.measured_steps_per_second = dt > 0 ? (sim.steps() - last_steps) / dt : 0;
         last_wall = w;
         last_steps = sim.steps();
-        f.last = now >= t_end_ - eps;
+        f.last = !opt_.open_ended && now >= t_end_ - eps;
         if (!frames_.publish(std::move(f))) {
           outcome = {End::stopped, "no one watches"};
           break;
         }
         next_frame = std::floor(now / opt_.frame_every + eps) * opt_.frame_every + opt_.frame_every;
-        if (now >= t_end_ - eps) break;
+        if (step_once_) step_once_ = false, paused_ = true;
+        if (!opt_.open_ended && now >= t_end_ - eps) break;
+        if (paused_) continue;
       }
-      if (now >= t_end_ - eps) {
+      if (!opt_.open_ended && now >= t_end_ - eps) {
         Frame f = make_frame(frame++);
         f.last = true;
         frames_.publish(std::move(f));
         break;
       }
-      if (const auto alarm = runner_->step()) throw std::runtime_error(alarm->message());
+      if (const auto alarm = runner_->step()) {
+        if (!opt_.open_ended) throw std::runtime_error(alarm->message());
+        // Live: the cell stops with the watchdog's reason and the session waits for a reset
+        // or a change (a new mesh, theta0 or kernel restarts the cell).
+        note("stopped: " + alarm->message() + " (reset, or change the mesh or G, to go on)");
+        paused_ = true, show_paused = true;
+        continue;
+      }
       if (opt_.after_step) opt_.after_step(runner_->simulation());
     }
   } catch (const std::exception& e) {

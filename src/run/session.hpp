@@ -24,9 +24,14 @@
 namespace rbcx::run {
 
 // A change to the running cell. Live: G, Re (auto when `re_auto`), bending, an effect on/off.
-// Restarting the cell: theta0, mesh level, kernel. Control: pause, resume, reset, stop.
+// Restarting the cell: theta0, mesh level, kernel. Control: pause, resume, reset, stop; step
+// (run to the next frame, then pause); set_speed (hold the solver to `value` t* per wall
+// second, 0: no limit).
 struct Command {
-  enum class Kind { set_G, set_Re, set_bending, set_effect, set_theta0, set_mesh_level, set_kernel, pause, resume, reset, stop };
+  enum class Kind {
+    set_G, set_Re, set_bending, set_effect, set_theta0, set_mesh_level, set_kernel, pause, resume, reset, stop, step,
+    set_speed
+  };
   Kind kind;
   double value = 0;
   std::string text;  // effect name or kernel
@@ -52,6 +57,9 @@ struct Frame {
   std::vector<std::string> events;  // every notice since the previous frame
   std::string error;              // set when the run stopped on an error
   bool last = false;
+  bool paused = false;            // the solver waits (a frame is still published after a change)
+  double speed = 0;               // t* per wall second the solver is held to (0: no limit)
+  std::vector<std::string> stages;  // the step's stages in force, by name (sim/pipeline.hpp)
 };
 
 constexpr std::size_t history_points = 2048;
@@ -65,6 +73,13 @@ struct SessionOptions {
   // shows them, so a recording without streamline views computes none for its frames.
   bool frame_slices = true;
   std::vector<Command> timeline;
+  // Live exploration (rbcx serve): start paused at t* = 0 (with one frame published), and keep
+  // going past t_end instead of ending there.
+  bool start_paused = false;
+  bool open_ended = false;
+  // Live: also a frame whenever this much wall time passed since the last (0: only at frame_every
+  // t*), so a slow cell still moves on screen. Never in recordings: it depends on the machine.
+  double frame_every_seconds = 0;
   // Told of every output on the solver thread (the app writes the results file from one); a
   // restarted cell ends for them and begins again.
   std::vector<Observer*> observers;
@@ -82,6 +97,8 @@ class Session {
   void post(const Command& c);  // thread-safe; applied between steps
   // The next frame (waits); false when the run has ended and every frame was taken.
   bool next(Frame& f) { return frames_.take(f); }
+  // The next frame if one is ready, without waiting; `ended` tells whether none will come.
+  bool try_next(Frame& f, bool* ended = nullptr) { return frames_.try_take(f, ended); }
   void stop();
   long dropped_frames() const { return frames_.dropped(); }
   long frame_slices() const { return slices_; }  // velocity slices computed for frames so far
@@ -106,6 +123,8 @@ class Session {
     events_.push_back(n);
   }
   bool paused_ = false;
+  bool step_once_ = false;  // pause again after the next frame
+  double speed_ = 0;
   std::mutex q_mutex_;
   std::condition_variable q_cv_;
   std::vector<Command> queue_;

@@ -54,10 +54,30 @@ int index_of(const char* const* items, int n, const std::string& v) {
     if (v == items[i]) return i;
   return 0;
 }
+
+// Remembers where the last widget went, under its label: for a slider or combo its frame
+// (where a click lands on the value), without the label beside it.
+void place(PanelActions& a, std::string label, bool frame_only = false) {
+  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+  const float x1 = frame_only ? lo.x + ImGui::CalcItemWidth() : hi.x;
+  a.widgets.push_back({std::move(label), {lo.x, lo.y, x1, hi.y}});
+}
+
+// A slider whose value is the scene's except while the person holds it.
+bool held_slider(const char* label, float scene_value, float& held, bool& active, float lo, float hi, const char* fmt,
+                 ImGuiSliderFlags flags) {
+  if (!active) held = scene_value;
+  const bool changed = ImGui::SliderFloat(label, &held, lo, hi, fmt, flags);
+  active = ImGui::IsItemActive();
+  return changed;
+}
 }  // namespace
 
-void draw_panel(const run::Frame& f, const PanelView& v, int W, int H) {
+PanelActions draw_panel(const run::Frame& f, const PanelView& v, int W, int H, PanelEdits* edits) {
   const scene::Scene& sc = *f.scene;
+  PanelActions a;
+  PanelEdits local;
+  PanelEdits& e = edits ? *edits : local;
   ImGuiIO& io = ImGui::GetIO();
   if (io.Fonts->Fonts.Size > 1) ImGui::PushFont(io.Fonts->Fonts[H >= 900 ? 2 : 1]);
   const float w = std::max(260.0f, v.width_fraction * W);
@@ -66,52 +86,84 @@ void draw_panel(const run::Frame& f, const PanelView& v, int W, int H) {
   ImGui::SetNextWindowBgAlpha(0.88f);
   ImGui::Begin("rbcx", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                                    ImGuiWindowFlags_NoSavedSettings);
+  a.window = {W - w - 8, 8.0f, W - 8.0f, H - 8.0f};
   ImGui::PushItemWidth(-0.42f * w);
-  // Controls, at the values in force.
-  float G = static_cast<float>(sc.G);
-  ImGui::SliderFloat("G", &G, 1e-4f, 10.0f, "%.4g", ImGuiSliderFlags_Logarithmic);
-  float th0 = static_cast<float>(sc.theta0_deg);
-  ImGui::SliderFloat("theta0 (deg)", &th0, -90, 90, "%.0f");
+  // Controls, at the values in force. G and bending change the running cell as they move;
+  // theta0 restarts the cell, so it applies when the slider is let go.
+  if (held_slider("G", static_cast<float>(sc.G), e.G, e.G_active, 1e-4f, 10.0f, "%.4g", ImGuiSliderFlags_Logarithmic))
+    a.G = e.G;
+  place(a, "G", true);
+  held_slider("theta0 (deg)", static_cast<float>(sc.theta0_deg), e.theta0, e.theta0_active, -90, 90, "%.0f", 0);
+  if (ImGui::IsItemDeactivatedAfterEdit()) a.theta0_deg = e.theta0;
+  place(a, "theta0", true);
   int level = std::clamp(sc.mesh_level, 0, 5);
-  ImGui::Combo("mesh", &level, mesh_items, 6);
+  if (ImGui::Combo("mesh", &level, mesh_items, 6)) a.mesh_level = level;
+  place(a, "mesh", true);
   bool re_auto = sc.Re_auto;
-  ImGui::Checkbox("Re auto", &re_auto);
+  if (ImGui::Checkbox("Re auto", &re_auto)) a.re_auto = re_auto;
+  place(a, "Re auto");
   ImGui::SameLine();
   ImGui::Text("Re = %.3g", sc.Re);
-  float bend = static_cast<float>(sc.bending);
-  ImGui::SliderFloat("bending", &bend, 0.0f, 0.1f, "%.4f");
+  if (held_slider("bending", static_cast<float>(sc.bending), e.bending, e.bending_active, 0.0f, 0.1f, "%.4f", 0))
+    a.bending = e.bending;
+  place(a, "bending", true);
   int kernel = index_of(coupling::kernel_names, sc.kernel);
-  ImGui::Combo("kernel", &kernel, kernel_items.data(), static_cast<int>(kernel_items.size()));
+  if (ImGui::Combo("kernel", &kernel, kernel_items.data(), static_cast<int>(kernel_items.size())))
+    a.kernel = coupling::kernel_names[kernel].name;
+  place(a, "kernel", true);
   ImGui::TextUnformatted("effects");
   // Two per row, in the order of the effect table; the second column starts past the widest
   // left-hand label (half the panel cut "volume_constraint" short).
   const ImGuiStyle& style = ImGui::GetStyle();
   float widest = 0.0f;
   int column = 0;
-  for (const sim::EffectInfo& e : sim::effect_table)
-    if (column++ % 2 == 0) widest = std::max(widest, ImGui::CalcTextSize(e.name).x);
+  for (const sim::EffectInfo& ef : sim::effect_table)
+    if (column++ % 2 == 0) widest = std::max(widest, ImGui::CalcTextSize(ef.name).x);
   const float second = std::max(0.5f * w, style.WindowPadding.x + ImGui::GetFrameHeight() +
                                                2.0f * style.ItemInnerSpacing.x + widest + style.ItemSpacing.x);
   column = 0;
-  for (const sim::EffectInfo& e : sim::effect_table) {
-    bool on = sim::has(sc.effects, e.effect);
+  for (const sim::EffectInfo& ef : sim::effect_table) {
+    bool on = sim::has(sc.effects, ef.effect);
     if (column++ % 2) ImGui::SameLine(second);
-    ImGui::Checkbox(e.name, &on);
+    if (ImGui::Checkbox(ef.name, &on)) a.effects.push_back({ef.name, on});
+    place(a, std::string("effect:") + ef.name);
   }
   int view = index_of(view_items, 2, v.view), colour = index_of(view::node_scalar_names, v.colour);
-  ImGui::Combo("view", &view, view_items, 2);
-  ImGui::Combo("colour map", &colour, colour_items.data(), static_cast<int>(colour_items.size()));
-  ImGui::Button(v.paused ? "Play" : "Pause");
+  if (ImGui::Combo("view", &view, view_items, 2)) a.view = view_items[view];
+  place(a, "view", true);
+  if (ImGui::Combo("colour map", &colour, colour_items.data(), static_cast<int>(colour_items.size())))
+    a.colour = view::node_scalar_names[colour].name;
+  place(a, "colour map", true);
+  if (ImGui::Button(v.paused ? "Play" : "Pause")) a.toggle_pause = true;
+  place(a, "play");
   ImGui::SameLine();
-  ImGui::Button("Reset");
+  if (v.interactive) {
+    if (ImGui::Button("Step")) a.step = true;
+    place(a, "step");
+    ImGui::SameLine();
+  }
+  if (ImGui::Button("Reset")) a.reset = true;
+  place(a, "reset");
+  if (v.interactive) {
+    // 0 on the slider means no limit: the solver runs as fast as it can.
+    if (held_slider("speed (t*/s)", static_cast<float>(v.speed), e.speed, e.speed_active, 0.0f, 20.0f,
+                    v.speed > 0 ? "%.2g" : "max", 0))
+      a.speed = e.speed;
+    place(a, "speed", true);
+  }
   ImGui::Separator();
 
   // Read-outs.
   ImGui::Text("t* = %.3f   steps = %ld", f.t_star, f.steps);
   if (v.deterministic)
     ImGui::Text("speed (cost model): %.0f steps/s", f.model_seconds_per_step > 0 ? 1.0 / f.model_seconds_per_step : 0.0);
-  else
-    ImGui::Text("speed: %.0f steps/s", f.measured_steps_per_second);
+  else {
+    // Live: what this machine does now beside what the cost model predicts for it.
+    const double steps_per_tstar = f.model_seconds_per_step > 0 ? f.model_seconds_per_tstar / f.model_seconds_per_step : 0;
+    const double measured = f.measured_steps_per_second > 0 ? steps_per_tstar / f.measured_steps_per_second : NAN;
+    ImGui::Text("speed: %.0f steps/s, %s per t* (model %s)", f.measured_steps_per_second, duration_text(measured).c_str(),
+                duration_text(f.model_seconds_per_tstar).c_str());
+  }
   const float plot_h = std::max(40.0f, 0.11f * H);
   char label[64];
   std::snprintf(label, sizeof label, "D_xy %.3f", f.d_history.empty() ? 0.0f : f.d_history.back());
@@ -134,6 +186,7 @@ void draw_panel(const run::Frame& f, const PanelView& v, int W, int H) {
   ImGui::PopItemWidth();
   ImGui::End();
   if (io.Fonts->Fonts.Size > 1) ImGui::PopFont();
+  return a;
 }
 
 }  // namespace rbcx::ui

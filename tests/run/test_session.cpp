@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 
@@ -180,4 +181,67 @@ TEST(Session, Theta0RestartsTheCell) {
   EXPECT_THAT(fs_.back().notice, ::testing::HasSubstr("cell restarted: theta0"));
   EXPECT_DOUBLE_EQ(fs_.back().scene->theta0_deg, 30.0);
   EXPECT_GE(fs_.back().t_star, 0.3 - 1e-9);
+}
+
+// Live exploration (rbcx serve): the session starts paused at t* = 0 with a frame to show,
+// publishes a frame after each change while paused, and Step runs exactly to the next frame.
+TEST(Session, StartsPausedShowsChangesAndSteps) {
+  const std::string scene = fixtures::write_tiny_scene(temp("rbcx_session_paused"));
+  run::SessionOptions o;
+  o.frame_every = 0.05;
+  o.lossless = false;
+  o.start_paused = true;
+  o.open_ended = true;
+  run::Session s(scene, {}, o);
+  s.start();
+  run::Frame f;
+  ASSERT_TRUE(s.next(f));
+  EXPECT_TRUE(f.paused);
+  EXPECT_EQ(f.steps, 0);
+  s.post({run::Command::Kind::set_G, 0.002, "", true, -1});
+  ASSERT_TRUE(s.next(f));
+  EXPECT_TRUE(f.paused);
+  EXPECT_EQ(f.steps, 0);
+  EXPECT_DOUBLE_EQ(f.scene->G, 0.002);
+  s.post({run::Command::Kind::step, 0, "", true, -1});
+  ASSERT_TRUE(s.next(f));
+  EXPECT_TRUE(f.paused);
+  EXPECT_GT(f.steps, 0);
+  EXPECT_NEAR(f.t_star, 0.05, 0.01);
+  EXPECT_THAT(f.stages, ::testing::Contains("lattice+shear"));
+  s.stop();
+}
+
+// Open-ended, a session runs past the scene's t_end and its frames are never the last.
+TEST(Session, OpenEndedRunsPastTheEnd) {
+  const std::string scene = fixtures::write_tiny_scene(temp("rbcx_session_open"));
+  run::SessionOptions o;
+  o.frame_every = 0.1;
+  o.t_end = 0.2;
+  o.lossless = true;
+  o.open_ended = true;
+  run::Session s(scene, {}, o);
+  s.start();
+  run::Frame f;
+  do {
+    ASSERT_TRUE(s.next(f));
+    ASSERT_FALSE(f.last);
+  } while (f.t_star < 0.35);
+  s.stop();
+}
+
+// A speed limit holds the solver to t* per wall second (here 1 t*/s: 0.3 t* take >= 0.3 s).
+TEST(Session, SpeedLimitHoldsTheSolverBack) {
+  const std::string scene = fixtures::write_tiny_scene(temp("rbcx_session_speed"));
+  run::SessionOptions o;
+  o.frame_every = 0.1;
+  o.t_end = 0.3;
+  o.timeline.push_back({run::Command::Kind::set_speed, 1.0, "", true, 0.0});
+  run::Session s(scene, {}, o);
+  const auto t0 = std::chrono::steady_clock::now();
+  s.start();
+  run::Frame f;
+  while (s.next(f)) ASSERT_TRUE(f.error.empty()) << f.error;
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_GE(wall, 0.29);
 }

@@ -1,0 +1,385 @@
+// `rbcx serve [SCENE | RECORDING] [--port 8080] [--host 127.0.0.1]`: a live session driven from a
+// browser. The solver runs on its own thread (run::Session), this thread renders offscreen
+// with the real ImGui panel and feeds it the browser's input, an encoder thread turns frames
+// into JPEG, and civetweb's threads carry them out (serve/server.hpp). Rendering yields to the
+// solver (nice 10), as in `rbcx play`.
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "app/commands.hpp"
+#include "app/run_output.hpp"
+#include "render/jpeg.hpp"
+#include "render/renderer.hpp"
+#include "run/session.hpp"
+#include "scene/validity.hpp"
+#include "serve/imgui_input.hpp"
+#include "serve/server.hpp"
+#include "serve/status.hpp"
+#include "ui/panel.hpp"
+#include "ui/recording.hpp"
+#include "view/views.hpp"
+
+namespace rbcx::serve {
+extern const char* const page_html;  // assets/serve.html, embedded by cmake/EmbedPage.cmake
+}
+
+namespace rbcx::app {
+
+namespace fs = std::filesystem;
+using serve::InputEvent;
+using serve::LiveStatus;
+using serve::Server;
+using serve::ServerOptions;
+
+namespace {
+
+const char* serve_usage =
+    "usage: rbcx serve [SCENE.toml | RECORDING.toml] [--port 8080] [--host 127.0.0.1] [--set key=value]...\n"
+    "                  [--out DIR] [--threads T] [--size WxH]\n"
+    "Starts a live session, paused at t* = 0, and serves one page to drive it from a browser: the\n"
+    "frames are rendered here offscreen with the panel, and the page sends pointer, wheel and key\n"
+    "events back into it (drag outside the panel to orbit, wheel to zoom). It prints the URL with a\n"
+    "random token; every request needs it. From another machine: ssh -L 8080:localhost:8080 HOST.\n"
+    "A recording's scene and overrides are used (its timeline is not played). The session writes\n"
+    "DIR/results.h5 (DIR defaults to rbcx-out/serve-NAME). --port 0 picks a free port. Ctrl-C stops\n"
+    "it; the results are written whole.\n";
+
+std::atomic<int> serve_signal{0};
+extern "C" void on_serve_signal(int sig) { serve_signal = sig; }
+
+struct ServeArgs {
+  std::string path, host = "127.0.0.1", out;
+  int port = 8080, threads = 0, width = 1280, height = 720;
+  std::vector<std::string> overrides;
+};
+
+// Encodes the newest rendered image on its own thread; an image not yet taken is replaced.
+class Encoder {
+ public:
+  explicit Encoder(Server& s) : server_(s), thread_([this] { loop(); }) {}
+  ~Encoder() {
+    {
+      std::lock_guard<std::mutex> g(m_);
+      stop_ = true;
+    }
+    cv_.notify_all();
+    thread_.join();
+  }
+  void submit(render::Image img) {
+    {
+      std::lock_guard<std::mutex> g(m_);
+      slot_ = std::move(img);
+      full_ = true;
+    }
+    cv_.notify_all();
+  }
+  long encoded() const { return encoded_; }
+  long last_bytes() const { return last_bytes_; }
+
+ private:
+  void loop() {
+    render::JpegEncoder jpeg(80);
+    for (;;) {
+      render::Image img;
+      {
+        std::unique_lock<std::mutex> l(m_);
+        cv_.wait(l, [&] { return stop_ || full_; });
+        if (stop_) return;
+        img = std::move(slot_);
+        full_ = false;
+      }
+      auto bytes = std::make_shared<const std::vector<std::uint8_t>>(jpeg.encode(img));
+      last_bytes_ = static_cast<long>(bytes->size());
+      ++encoded_;
+      server_.publish(std::move(bytes));
+    }
+  }
+  Server& server_;
+  std::mutex m_;
+  std::condition_variable cv_;
+  render::Image slot_;
+  bool full_ = false, stop_ = false;
+  std::atomic<long> encoded_{0}, last_bytes_{0};
+  std::thread thread_;
+};
+
+// A recording names its scene at the top level (`scene = "..."`); a scene file has none.
+bool is_recording(const std::string& path) {
+  try {
+    const toml::table t = toml::parse_file(path);
+    return t.contains("scene");
+  } catch (const toml::parse_error&) {
+    return false;  // the scene loader reports it, with line and column
+  }
+}
+
+// The panel's actions as session commands, and the view changes it asks for.
+void apply_actions(const ui::PanelActions& a, const run::Frame& f, run::Session& s, ui::PanelView& pv,
+                   view::ViewOptions& look) {
+  using K = run::Command::Kind;
+  auto post = [&](K k, double v = 0, std::string text = "", bool on = true) { s.post({k, v, std::move(text), on, -1}); };
+  if (a.G) post(K::set_G, *a.G);
+  if (a.theta0_deg) post(K::set_theta0, *a.theta0_deg);
+  if (a.mesh_level) post(K::set_mesh_level, static_cast<double>(*a.mesh_level));
+  if (a.re_auto) post(K::set_Re, f.scene ? f.scene->Re : 0.0, "", *a.re_auto);
+  if (a.bending) post(K::set_bending, *a.bending);
+  if (a.kernel) post(K::set_kernel, 0, *a.kernel);
+  for (const auto& [name, on] : a.effects) post(K::set_effect, 0, name, on);
+  if (a.speed) post(K::set_speed, *a.speed);
+  if (a.toggle_pause) post(f.paused ? K::resume : K::pause);
+  if (a.step) post(K::step);
+  if (a.reset) post(K::reset);
+  if (a.view) pv.view = *a.view;
+  if (a.colour) {
+    pv.colour = *a.colour;
+    look.colour = view::parse_node_scalar(*a.colour);
+  }
+}
+
+int serve(const ServeArgs& args) {
+  // What to run: a scene, or a recording's scene with its overrides.
+  std::string scene_path = args.path;
+  std::vector<std::string> overrides;
+  if (args.path.empty()) {
+    // The default: the seed's validation case, at level 3 so that it moves at a live pace.
+    scene_path = (fs::path(RBCX_SOURCE_DIR) / "assets" / "scenes" / "validation_G0.2.toml").string();
+    overrides.push_back("cell.mesh_level=3");
+  } else if (is_recording(args.path)) {
+    const ui::Recording rec = ui::load_recording(args.path);
+    scene_path = rec.scene_path;
+    overrides = rec.overrides;
+    std::printf("serve: the recording's scene %s with its overrides (its timeline is not played)\n", scene_path.c_str());
+  }
+  overrides.insert(overrides.end(), args.overrides.begin(), args.overrides.end());
+  const std::string out =
+      args.out.empty() ? (fs::path("rbcx-out") / ("serve-" + fs::path(scene_path).stem().string())).string() : args.out;
+
+  run::SessionOptions so;
+  so.frame_every = 0.02;
+  so.frame_every_seconds = 1.0 / 30;
+  so.lossless = false;
+  so.threads = args.threads;
+  so.start_paused = true;
+  so.open_ended = true;
+  ResultsObserver results(
+      [out](int cell) { return out + "/results" + (cell > 0 ? "_restart" + std::to_string(cell) : "") + ".h5"; }, false);
+  so.observers.push_back(&results);
+  run::Session session(scene_path, overrides, so);  // parses and checks the scene (throws)
+  for (const std::string& w : scene::warnings(session.initial_scene())) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  fs::create_directories(out);
+
+  // Shared between this thread (writes) and the server's /status (reads).
+  std::mutex status_mutex;
+  LiveStatus status;
+  ServerOptions sopt;
+  sopt.host = args.host;
+  sopt.port = args.port;
+  sopt.token = serve::new_token();
+  sopt.page = serve::page_html;
+  sopt.frame_width = args.width;
+  sopt.frame_height = args.height;
+  std::unique_ptr<Server> server;
+  server = std::make_unique<Server>(sopt, [&] {
+    LiveStatus s;
+    {
+      std::lock_guard<std::mutex> g(status_mutex);
+      s = status;
+    }
+    s.clients = server->clients();
+    s.frames_sent = server->frames_sent();
+    s.bytes_sent = server->bytes_sent();
+    s.bad_messages = server->bad_messages();
+    return serve::to_json(s);
+  });
+  if (args.host != "127.0.0.1" && args.host != "localhost" && args.host != "::1")
+    std::fprintf(stderr,
+                 "warning: --host %s exposes this session to the network: anyone who can reach port %d and has the "
+                 "token can drive the solver, see the cell and write results under %s\n",
+                 args.host.c_str(), server->port(), out.c_str());
+  std::printf("rbcx serve: %s\nopen http://%s:%d/?token=%s\n", scene_path.c_str(),
+              args.host == "0.0.0.0" ? "127.0.0.1" : args.host.c_str(), server->port(), sopt.token.c_str());
+  std::fflush(stdout);
+
+  std::signal(SIGINT, on_serve_signal);
+  std::signal(SIGTERM, on_serve_signal);
+  session.start();
+  yield_to_solver();
+  render::Renderer renderer;
+  serve::map_keys();
+  Encoder encoder(*server);
+
+  run::Frame latest;
+  bool have = false, ended = false;
+  ui::PanelView pv;
+  pv.interactive = true;
+  pv.deterministic = false;
+  ui::PanelEdits edits;
+  ui::PanelActions last_actions;
+  view::ViewOptions look;
+  look.width = args.width;
+  look.height = args.height;
+  bool orbiting = false;
+  float drag_x = 0, drag_y = 0;
+  render::Image previous;
+  long rendered = 0;
+  const float panel_width = std::max(260.0f, pv.width_fraction * args.width) + 16;
+
+  const bool debug = std::getenv("RBCX_SERVE_DEBUG") != nullptr;
+  auto widgets = [&] {
+    last_actions = ui::draw_panel(latest, pv, args.width, args.height, &edits);
+    if (debug && last_actions.G) std::fprintf(stderr, "serve: panel G -> %g\n", *last_actions.G);
+    apply_actions(last_actions, latest, session, pv, look);
+  };
+  while (!serve_signal) {
+    bool dirty = false;
+    run::Frame f;
+    while (session.try_next(f, &ended)) latest = std::move(f), have = dirty = true;
+    if (ended && !have) break;
+    const std::vector<InputEvent> events = server->take_events(dirty ? 0 : 20);
+    if (!have) continue;
+    pv.paused = latest.paused;
+    pv.speed = latest.speed;
+    // Input: into ImGui, one frame per press or release; drags outside the panel orbit.
+    for (const InputEvent& e : events) {
+      dirty = true;
+      if (debug) std::fprintf(stderr, "serve: event %d at %.1f %.1f button %d\n", static_cast<int>(e.kind), e.x, e.y, e.button);
+      const bool outside = e.x < args.width - panel_width;
+      if (e.kind == InputEvent::Kind::down && e.button == 0 && outside) {
+        orbiting = true, drag_x = e.x, drag_y = e.y;
+        continue;
+      }
+      if (orbiting && (e.kind == InputEvent::Kind::move || e.kind == InputEvent::Kind::up)) {
+        look.orbit.azimuth_deg -= 0.4f * (e.x - drag_x);
+        look.orbit.elevation_deg = std::clamp(look.orbit.elevation_deg + 0.4f * (e.y - drag_y), -89.0f, 89.0f);
+        drag_x = e.x, drag_y = e.y;
+        if (e.kind == InputEvent::Kind::up) orbiting = false;
+        continue;
+      }
+      if (e.kind == InputEvent::Kind::wheel && outside) {
+        look.orbit.distance = std::clamp(look.orbit.distance * std::pow(1.1f, e.wheel), 2.0f, 40.0f);
+        continue;
+      }
+      // A press or release lands where the pointer is: ImGui first sees it move there (a slider
+      // being dragged takes that value), then sees the button change.
+      if (e.kind == InputEvent::Kind::down || e.kind == InputEvent::Kind::up) {
+        InputEvent to = e;
+        to.kind = InputEvent::Kind::move;
+        serve::feed(to);
+        renderer.ui_only(args.width, args.height, widgets);
+      }
+      serve::feed(e);
+      if (serve::needs_own_frame(e)) renderer.ui_only(args.width, args.height, widgets);
+    }
+    if (!dirty) continue;
+    // The frame: the cell on the left, the panel on the right (as `rbcx play` lays it out).
+    view::ViewOptions o = look;
+    o.width = args.width - static_cast<int>(panel_width);
+    view::Frame frame = pv.view == "profile" ? view::view_profile(latest.snapshot, o) : view::view_3d(latest.snapshot, o);
+    frame.width = args.width;
+    frame.height = args.height;
+    const auto r0 = std::chrono::steady_clock::now();
+    render::Image img = renderer.render(frame, widgets);
+    const double render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - r0).count();
+    ++rendered;
+    {
+      std::lock_guard<std::mutex> g(status_mutex);
+      const scene::Scene& sc = *latest.scene;
+      status.t_star = latest.t_star, status.steps = latest.steps, status.frame_index = latest.index;
+      status.paused = latest.paused, status.speed = latest.speed;
+      status.G = sc.G, status.Re = sc.Re, status.Re_auto = sc.Re_auto, status.theta0_deg = sc.theta0_deg;
+      status.bending = sc.bending, status.mesh_level = sc.mesh_level, status.kernel = sc.kernel;
+      status.regime = sim::describe(latest.regime);
+      status.notice = latest.notice, status.error = latest.error, status.results = out + "/results.h5";
+      status.effects.clear();
+      for (const sim::EffectInfo& e : sim::effect_table) status.effects.push_back({e.name, sim::has(sc.effects, e.effect)});
+      status.stages = latest.stages;
+      status.measured_steps_per_second = latest.measured_steps_per_second;
+      status.model_seconds_per_tstar = latest.model_seconds_per_tstar;
+      status.view = pv.view, status.colour = pv.colour;
+      status.azimuth_deg = look.orbit.azimuth_deg, status.elevation_deg = look.orbit.elevation_deg;
+      status.distance = look.orbit.distance;
+      status.width = args.width, status.height = args.height;
+      status.panel = last_actions.window, status.widgets = last_actions.widgets;
+      status.frames_rendered = rendered, status.frames_encoded = encoder.encoded();
+      status.last_frame_bytes = encoder.last_bytes();
+      status.render_ms = render_ms;
+    }
+    // Only a picture that changed goes out.
+    if (img.rgba != previous.rgba) {
+      previous = img;
+      encoder.submit(std::move(img));
+    }
+  }
+  std::printf("rbcx serve: stopping (%s); results in %s\n", serve_signal ? "signal" : "the run ended", out.c_str());
+  session.stop();
+  return 0;
+}
+
+}  // namespace
+
+int cmd_serve(int argc, char** argv) {
+  ServeArgs a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw UsageError{"serve", arg + " needs a value"};
+      return argv[++i];
+    };
+    auto integer = [&](const std::string& v, int lo, int hi) {
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end || n < lo || n > hi)
+        throw UsageError{"serve", arg + " needs a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) +
+                                      ", got '" + v + "'"};
+      return static_cast<int>(n);
+    };
+    if (arg == "--help" || arg == "-h") {
+      std::fputs(serve_usage, stdout);
+      return 0;
+    } else if (arg == "--port") {
+      a.port = integer(value(), 0, 65535);
+    } else if (arg == "--host") {
+      a.host = value();
+    } else if (arg == "--set") {
+      a.overrides.push_back(value());
+    } else if (arg == "--out") {
+      a.out = value();
+    } else if (arg == "--threads") {
+      a.threads = integer(value(), 0, 1024);
+    } else if (arg == "--size") {
+      const std::string v = value();
+      const std::size_t x = v.find('x');
+      if (x == std::string::npos) throw UsageError{"serve", "--size needs WxH, e.g. 1280x720; got '" + v + "'"};
+      a.width = integer(v.substr(0, x), 320, 3840);
+      a.height = integer(v.substr(x + 1), 240, 2160);
+    } else if (!arg.empty() && arg[0] == '-') {
+      throw UsageError{"serve", "unknown option '" + arg + "'"};
+    } else if (a.path.empty()) {
+      a.path = arg;
+    } else {
+      throw UsageError{"serve", "serves one scene or recording; got a second one, '" + arg + "'"};
+    }
+  }
+  try {
+    return serve(a);
+  } catch (const ui::RecordingError& e) {
+    std::fprintf(stderr, "rbcx serve: %s\n", e.what());
+    return 1;
+  } catch (const scene::SceneError& e) {
+    std::fprintf(stderr, "rbcx serve: %s\n", e.what());
+    return 1;
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "rbcx serve: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace rbcx::app
