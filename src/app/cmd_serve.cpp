@@ -212,7 +212,10 @@ int serve(const ServeArgs& args) {
   std::signal(SIGTERM, on_serve_signal);
   session.start();
   yield_to_solver();
-  render::Renderer renderer;
+  // Live frames: no multisampling (a quarter of the fill work; recordings keep it).
+  render::RendererOptions ro;
+  ro.msaa = 1;
+  render::Renderer renderer(ro);
   serve::map_keys();
   Encoder encoder(*server);
 
@@ -230,6 +233,7 @@ int serve(const ServeArgs& args) {
   float drag_x = 0, drag_y = 0;
   render::Image previous;
   long rendered = 0;
+  int viewers = 0;
   const float panel_width = std::max(260.0f, pv.width_fraction * args.width) + 16;
 
   const bool debug = std::getenv("RBCX_SERVE_DEBUG") != nullptr;
@@ -242,6 +246,8 @@ int serve(const ServeArgs& args) {
     bool dirty = false;
     run::Frame f;
     while (session.try_next(f, &ended)) latest = std::move(f), have = dirty = true;
+    // A viewer came or went: the newcomer needs the present picture.
+    if (const int c = server->clients(); c != viewers) viewers = c, dirty = true;
     if (ended && !have) break;
     const std::vector<InputEvent> events = server->take_events(dirty ? 0 : 20);
     if (!have) continue;
@@ -279,16 +285,24 @@ int serve(const ServeArgs& args) {
       if (serve::needs_own_frame(e)) renderer.ui_only(args.width, args.height, widgets);
     }
     if (!dirty) continue;
-    // The frame: the cell on the left, the panel on the right (as `rbcx play` lays it out).
-    view::ViewOptions o = look;
-    o.width = args.width - static_cast<int>(panel_width);
-    view::Frame frame = pv.view == "profile" ? view::view_profile(latest.snapshot, o) : view::view_3d(latest.snapshot, o);
-    frame.width = args.width;
-    frame.height = args.height;
+    // Nobody watching: no pixels (the status still follows the solver, below).
+    const bool watched = server->clients() > 0;
     const auto r0 = std::chrono::steady_clock::now();
-    render::Image img = renderer.render(frame, widgets);
+    render::Image img;
+    if (watched) {
+      // The frame: the cell on the left, the panel on the right (as `rbcx play` lays it out).
+      view::ViewOptions o = look;
+      o.width = args.width - static_cast<int>(panel_width);
+      view::Frame frame =
+          pv.view == "profile" ? view::view_profile(latest.snapshot, o) : view::view_3d(latest.snapshot, o);
+      frame.width = args.width;
+      frame.height = args.height;
+      img = renderer.render(frame, widgets);
+      ++rendered;
+    } else {
+      renderer.ui_only(args.width, args.height, widgets);  // keeps the panel's widget map current
+    }
     const double render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - r0).count();
-    ++rendered;
     {
       std::lock_guard<std::mutex> g(status_mutex);
       const scene::Scene& sc = *latest.scene;
@@ -313,7 +327,7 @@ int serve(const ServeArgs& args) {
       status.render_ms = render_ms;
     }
     // Only a picture that changed goes out.
-    if (img.rgba != previous.rgba) {
+    if (watched && img.rgba != previous.rgba) {
       previous = img;
       encoder.submit(std::move(img));
     }
