@@ -142,6 +142,7 @@ rbcx_target_defaults(rbcx_run)
 # the recording and scene it parses.
 add_library(rbcx_ui STATIC
   ui/recording.cpp
+  ui/recording_writer.cpp
   ui/panel.cpp)
 target_include_directories(rbcx_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rbcx_ui PUBLIC rbcx_run rbcx_render Threads::Threads PRIVATE tomlplusplus::tomlplusplus)

@@ -108,6 +108,11 @@ int play(const std::string& path, std::string out, const std::string& preset) {
     if (c.G) cell_changes.push_back({K::set_G, *c.G, "", true, c.t});
     if (c.theta0_deg) cell_changes.push_back({K::set_theta0, *c.theta0_deg, "", true, c.t});
     if (c.mesh_level) cell_changes.push_back({K::set_mesh_level, static_cast<double>(*c.mesh_level), "", true, c.t});
+    if (c.bending) cell_changes.push_back({K::set_bending, *c.bending, "", true, c.t});
+    if (c.Re) cell_changes.push_back({K::set_Re, *c.Re, "", *c.Re == 0, c.t});
+    if (c.kernel) cell_changes.push_back({K::set_kernel, 0, *c.kernel, true, c.t});
+    for (const std::string& e : c.enable) cell_changes.push_back({K::set_effect, 0, e, true, c.t});
+    for (const std::string& e : c.disable) cell_changes.push_back({K::set_effect, 0, e, false, c.t});
   }
 
   // Frames need velocity slices only if some view shows streamlines: the look at the first frame

@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <optional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -25,6 +27,7 @@
 #include "serve/status.hpp"
 #include "ui/panel.hpp"
 #include "ui/recording.hpp"
+#include "ui/recording_writer.hpp"
 #include "view/views.hpp"
 
 namespace rbcx::serve {
@@ -119,6 +122,43 @@ bool is_recording(const std::string& path) {
   } catch (const toml::parse_error&) {
     return false;  // the scene loader reports it, with line and column
   }
+}
+
+// What the viewer shows, as a recording's [[set]] entries carry it.
+struct Look {
+  std::string view, colour;
+  float azimuth, elevation, distance;
+  bool operator==(const Look&) const = default;
+};
+
+// A change the solver applied, as a recording's timeline entry at the t* it applied at.
+std::optional<ui::Change> change_of(const run::Command& c) {
+  using K = run::Command::Kind;
+  ui::Change ch;
+  ch.t = std::max(0.0, c.at_t);
+  switch (c.kind) {
+    case K::set_G: ch.G = c.value; break;
+    case K::set_Re: ch.Re = c.on ? 0.0 : c.value; break;
+    case K::set_bending: ch.bending = c.value; break;
+    case K::set_effect: (c.on ? ch.enable : ch.disable).push_back(c.text); break;
+    case K::set_theta0: ch.theta0_deg = c.value; break;
+    case K::set_mesh_level: ch.mesh_level = static_cast<int>(c.value); break;
+    case K::set_kernel: ch.kernel = c.text; break;
+    default: return std::nullopt;
+  }
+  return ch;
+}
+
+// Writes `text` to `path` whole: a temporary file renamed over it.
+void write_whole(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".partial";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    f << text;
+    f.flush();
+    if (!f) throw std::runtime_error("cannot write " + tmp);
+  }
+  fs::rename(tmp, path);
 }
 
 // The panel's actions as session commands, and the view changes it asks for.
@@ -236,11 +276,69 @@ int serve(const ServeArgs& args) {
   int viewers = 0;
   const float panel_width = std::max(260.0f, pv.width_fraction * args.width) + 16;
 
+  // Recording: every change the solver applied since t* = 0 (or the last reset) is kept, since a
+  // replay must start from t* = 0; view and camera changes are kept from the Record press on.
+  ui::LiveRecording log;
+  bool recording = false;
+  int recordings = 0;
+  std::string last_recording;
+  Look recorded_look;
+  auto take_applied = [&] {
+    for (const run::Command& c : session.take_applied()) {
+      if (c.kind == run::Command::Kind::reset) {
+        // The clock went back to 0: what was changed so far now holds from t* = 0.
+        ui::LiveRecording net;
+        for (ui::Change ch : log.timeline) ch.t = 0, net.add(ch);
+        log.timeline = net.timeline;
+        continue;
+      }
+      if (auto ch = change_of(c)) log.add(*ch);
+    }
+  };
+  auto look_now = [&] {
+    return Look{pv.view, pv.colour, look.orbit.azimuth_deg, look.orbit.elevation_deg, look.orbit.distance};
+  };
+  auto toggle_record = [&] {
+    take_applied();
+    if (!recording) {
+      recording = true;
+      recorded_look = look_now();
+      ui::Change ch;
+      ch.t = latest.t_star;
+      ch.view = pv.view, ch.colour = pv.colour;
+      ch.azimuth = look.orbit.azimuth_deg, ch.elevation = look.orbit.elevation_deg, ch.distance = look.orbit.distance;
+      log.add(ch);
+      pv.message = "recording since t* = " + std::to_string(latest.t_star);
+      return;
+    }
+    recording = false;
+    if (!(latest.t_star > 0)) {
+      pv.message = "nothing recorded: press Play first (a recording needs t* > 0)";
+      return;
+    }
+    ui::LiveRecording r = log;
+    r.description = "live session of " + fs::path(scene_path).filename().string() + " recorded by rbcx serve";
+    r.scene_path = fs::absolute(scene_path).string();
+    r.overrides = overrides;
+    r.t_end = latest.t_star;
+    r.width = args.width, r.height = args.height;
+    last_recording = out + "/recording_" + std::to_string(++recordings) + ".toml";
+    try {
+      write_whole(last_recording, ui::recording_text(r));
+      pv.message = "recorded to " + last_recording + " (t* = 0 to " + std::to_string(r.t_end) + ")";
+      std::printf("rbcx serve: recorded %s\n", last_recording.c_str());
+      std::fflush(stdout);
+    } catch (const std::exception& e) {
+      pv.message = std::string("recording not written: ") + e.what();
+    }
+  };
   const bool debug = std::getenv("RBCX_SERVE_DEBUG") != nullptr;
   auto widgets = [&] {
     last_actions = ui::draw_panel(latest, pv, args.width, args.height, &edits);
     if (debug && last_actions.G) std::fprintf(stderr, "serve: panel G -> %g\n", *last_actions.G);
     apply_actions(last_actions, latest, session, pv, look);
+    if (last_actions.toggle_record) toggle_record();
+    pv.recording = recording;
   };
   while (!serve_signal) {
     bool dirty = false;
@@ -263,7 +361,7 @@ int serve(const ServeArgs& args) {
         continue;
       }
       if (orbiting && (e.kind == InputEvent::Kind::move || e.kind == InputEvent::Kind::up)) {
-        look.orbit.azimuth_deg -= 0.4f * (e.x - drag_x);
+        look.orbit.azimuth_deg = std::remainder(look.orbit.azimuth_deg - 0.4f * (e.x - drag_x), 360.0f);
         look.orbit.elevation_deg = std::clamp(look.orbit.elevation_deg + 0.4f * (e.y - drag_y), -89.0f, 89.0f);
         drag_x = e.x, drag_y = e.y;
         if (e.kind == InputEvent::Kind::up) orbiting = false;
@@ -283,6 +381,22 @@ int serve(const ServeArgs& args) {
       }
       serve::feed(e);
       if (serve::needs_own_frame(e)) renderer.ui_only(args.width, args.height, widgets);
+    }
+    take_applied();
+    // View and camera changes go into the recording at the frame where they show.
+    if (recording) {
+      const Look now = look_now();
+      if (!(now == recorded_look)) {
+        ui::Change ch;
+        ch.t = latest.t_star;
+        if (now.view != recorded_look.view) ch.view = now.view;
+        if (now.colour != recorded_look.colour) ch.colour = now.colour;
+        if (now.azimuth != recorded_look.azimuth || now.elevation != recorded_look.elevation ||
+            now.distance != recorded_look.distance)
+          ch.azimuth = now.azimuth, ch.elevation = now.elevation, ch.distance = now.distance;
+        log.add(ch);
+        recorded_look = now;
+      }
     }
     if (!dirty) continue;
     // Nobody watching: no pixels (the status still follows the solver, below).
@@ -325,6 +439,7 @@ int serve(const ServeArgs& args) {
       status.frames_rendered = rendered, status.frames_encoded = encoder.encoded();
       status.last_frame_bytes = encoder.last_bytes();
       status.render_ms = render_ms;
+      status.recording = recording, status.last_recording = last_recording;
     }
     // Only a picture that changed goes out.
     if (watched && img.rgba != previous.rgba) {

@@ -83,6 +83,7 @@ void Session::apply(const Command& c) {
   }
   if (c.kind == K::reset) {
     restart("cell reset to t* = 0", true);
+    applied(c);
     return;
   }
   // A typed change of the scene in force (scene.hpp): checked like the file's key, nothing read
@@ -108,16 +109,23 @@ void Session::apply(const Command& c) {
     if (needs_restart) {
       const scene::Scene saved = scene_;
       scene_ = next;
+      const double at = t_offset_ + runner_->simulation().t_star();
       try {
         restart("cell restarted: " + what, false);
       } catch (...) {
         scene_ = saved;
         throw;
       }
+      Command done = c;
+      done.at_t = at;
+      applied(done);
       return;
     }
     runner_->retune(next);
     scene_ = next;
+    Command done = c;
+    done.at_t = t_offset_ + runner_->simulation().t_star();
+    applied(done);
     char b[96];
     std::snprintf(b, sizeof b, " changed live at t* = %.4g", t_offset_ + runner_->simulation().t_star());
     note(what + b);
@@ -125,6 +133,18 @@ void Session::apply(const Command& c) {
     // A change the scene or the solver refuses leaves everything as it was, and says why.
     note("refused: " + std::string(e.what()));
   }
+}
+
+void Session::applied(Command c) {
+  std::lock_guard<std::mutex> g(applied_mutex_);
+  applied_.push_back(std::move(c));
+}
+
+std::vector<Command> Session::take_applied() {
+  std::lock_guard<std::mutex> g(applied_mutex_);
+  std::vector<Command> out;
+  out.swap(applied_);
+  return out;
 }
 
 // Keeps a plot history at most history_points long: when full, every other point goes.

@@ -103,6 +103,10 @@ class Session {
   long dropped_frames() const { return frames_.dropped(); }
   long frame_slices() const { return slices_; }  // velocity slices computed for frames so far
   const scene::Scene& initial_scene() const { return initial_; }
+  // The changes the solver applied since the last call, each with the session t* it applied
+  // at (at_t), in order: what a recording of the live session needs to replay it step for step.
+  // Refused changes are not in it; resets are (the clock went back to 0).
+  std::vector<Command> take_applied();
 
  private:
   void loop();
@@ -128,6 +132,9 @@ class Session {
   std::mutex q_mutex_;
   std::condition_variable q_cv_;
   std::vector<Command> queue_;
+  std::mutex applied_mutex_;
+  std::vector<Command> applied_;
+  void applied(Command c);
   std::atomic<bool> stop_{false};
   std::atomic<long> slices_{0};
   Channel<Frame> frames_;

@@ -96,6 +96,8 @@ std::string to_json(const LiveStatus& s) {
   field("frames_rendered", std::to_string(s.frames_rendered));
   field("frames_encoded", std::to_string(s.frames_encoded));
   field("render_ms", num(s.render_ms));
+  field("recording", b(s.recording));
+  field("last_recording", json_string(s.last_recording));
   field("last_frame_bytes", std::to_string(s.last_frame_bytes));
   field("clients", std::to_string(s.clients));
   field("frames_sent", std::to_string(s.frames_sent));

@@ -28,7 +28,9 @@ struct LiveStatus {
   std::array<float, 4> panel{};
   std::vector<std::pair<std::string, std::array<float, 4>>> widgets;
   long frames_rendered = 0, frames_encoded = 0, last_frame_bytes = 0;
-  double render_ms = 0;  // the latest frame's rendering (draw lists, GL, read-back)
+  double render_ms = 0;
+  bool recording = false;
+  std::string last_recording;  // the latest recording written (path), "" before one  // the latest frame's rendering (draw lists, GL, read-back)
   // The server.
   int clients = 0;
   long frames_sent = 0, bytes_sent = 0, bad_messages = 0;

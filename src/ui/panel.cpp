@@ -63,6 +63,15 @@ void place(PanelActions& a, std::string label, bool frame_only = false) {
   a.widgets.push_back({std::move(label), {lo.x, lo.y, x1, hi.y}});
 }
 
+// G as a double slider: a typed 0.3 reaches the solver as the double 0.3, not as 0.3f.
+bool held_slider(const char* label, double scene_value, double& held, bool& active, double lo, double hi, const char* fmt,
+                 ImGuiSliderFlags flags) {
+  if (!active) held = scene_value;
+  const bool changed = ImGui::SliderScalar(label, ImGuiDataType_Double, &held, &lo, &hi, fmt, flags);
+  active = ImGui::IsItemActive();
+  return changed;
+}
+
 // A slider whose value is the scene's except while the person holds it.
 bool held_slider(const char* label, float scene_value, float& held, bool& active, float lo, float hi, const char* fmt,
                  ImGuiSliderFlags flags) {
@@ -90,7 +99,7 @@ PanelActions draw_panel(const run::Frame& f, const PanelView& v, int W, int H, P
   ImGui::PushItemWidth(-0.42f * w);
   // Controls, at the values in force. G and bending change the running cell as they move;
   // theta0 restarts the cell, so it applies when the slider is let go.
-  if (held_slider("G", static_cast<float>(sc.G), e.G, e.G_active, 1e-4f, 10.0f, "%.4g", ImGuiSliderFlags_Logarithmic))
+  if (held_slider("G", sc.G, e.G, e.G_active, 1e-4, 10.0, "%.4g", ImGuiSliderFlags_Logarithmic))
     a.G = e.G;
   place(a, "G", true);
   held_slider("theta0 (deg)", static_cast<float>(sc.theta0_deg), e.theta0, e.theta0_active, -90, 90, "%.0f", 0);
@@ -150,6 +159,10 @@ PanelActions draw_panel(const run::Frame& f, const PanelView& v, int W, int H, P
                     v.speed > 0 ? "%.2g" : "max", 0))
       a.speed = e.speed;
     place(a, "speed", true);
+    if (v.recording) ImGui::PushStyleColor(ImGuiCol_Button, IM_COL32(220, 70, 60, 255));
+    if (ImGui::Button(v.recording ? "Stop recording" : "Record")) a.toggle_record = true;
+    if (v.recording) ImGui::PopStyleColor();
+    place(a, "record");
   }
   ImGui::Separator();
 
@@ -178,6 +191,7 @@ PanelActions draw_panel(const run::Frame& f, const PanelView& v, int W, int H, P
   const double left = std::max(0.0, f.t_end - f.t_star) * f.model_seconds_per_tstar;
   ImGui::Text("cost: %s per t*, %s to t* = %g", duration_text(f.model_seconds_per_tstar).c_str(), duration_text(left).c_str(),
               f.t_end);
+  if (!v.message.empty()) ImGui::TextWrapped("%s", v.message.c_str());
   if (!f.notice.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(170, 60, 0, 255));
     ImGui::TextWrapped("%s", f.notice.c_str());

@@ -23,6 +23,8 @@ struct PanelView {
   // Live (rbcx serve): the panel also offers Step and the simulation speed.
   bool interactive = false;
   double speed = 0;  // t* per wall second the solver is held to; 0: as fast as it goes
+  bool recording = false;  // a live recording is being made (the button then stops it)
+  std::string message;     // the viewer's own notice (e.g. where a recording went)
 };
 
 // What a person did with the widgets in one ImGui frame (nothing, in a recording: its panel is
@@ -33,7 +35,7 @@ struct PanelActions {
   std::optional<int> mesh_level;
   std::optional<std::string> kernel, view, colour;
   std::vector<std::pair<std::string, bool>> effects;  // effect name, on
-  bool toggle_pause = false, reset = false, step = false;
+  bool toggle_pause = false, reset = false, step = false, toggle_record = false;
   // Where the panel and its widgets are on the frame (x0, y0, x1, y1 in pixels), by label: for
   // the status endpoint, so scripts and tests find a widget without knowing the layout.
   std::array<float, 4> window{};
@@ -43,7 +45,8 @@ struct PanelActions {
 // Values a widget holds while it is being dragged or typed into: the solver has not applied
 // them yet, so the frame's scene would pull the widget back. Kept by the caller across frames.
 struct PanelEdits {
-  float G = 0, theta0 = 0, bending = 0, speed = 0;
+  double G = 0;
+  float theta0 = 0, bending = 0, speed = 0;
   bool G_active = false, theta0_active = false, bending_active = false, speed_active = false;
 };
 

@@ -1,6 +1,8 @@
 #include "ui/recording.hpp"
 
+#include "coupling/delta.hpp"
 #include "scene/toml_text.hpp"
+#include "sim/effects.hpp"
 #include "view/colour.hpp"
 #include "view/views.hpp"
 
@@ -97,6 +99,13 @@ void overrides(const Ctx& c, const toml::table& t, const std::string& prefix, st
   }
 }
 
+// The live changes' names, from the tables the scene parser reads.
+std::vector<std::string> effect_names() {
+  std::vector<std::string> v;
+  for (const sim::EffectInfo& e : sim::effect_table) v.push_back(e.name);
+  return v;
+}
+const std::vector<std::string> kernels = names(coupling::kernel_names), effects = effect_names();
 const std::vector<std::string> views = {"3d", "profile"}, colours = names(view::node_scalar_names),
                                flows = names(view::flow_names);
 
@@ -190,7 +199,8 @@ Recording load_recording(const std::string& path, const std::string& preset) {
     if (!a || !a->is_array_of_tables()) c.fail(n->source(), "set", "must be [[set]] tables");
     for (const toml::node& e : *a) {
       const toml::table& t = *e.as_table();
-      only(c, t, "set.", {"t", "G", "theta0_deg", "mesh_level", "view", "colour", "flow", "azimuth", "elevation", "distance", "panel"});
+      only(c, t, "set.", {"t", "G", "theta0_deg", "mesh_level", "bending", "Re", "kernel", "enable", "disable", "view",
+                          "colour", "flow", "azimuth", "elevation", "distance", "panel"});
       Change ch;
       ch.where = c.at(e.source());
       const toml::node* tn = t.get("t");
@@ -206,6 +216,22 @@ Recording load_recording(const std::string& path, const std::string& preset) {
         if (!i || *i < 0 || *i > 5) c.fail(v->source(), "set.mesh_level", "must be an integer 0..5");
         ch.mesh_level = static_cast<int>(*i);
       }
+      if (auto v = t.get("bending")) ch.bending = number(c, *v, "set.bending", 0, 1);
+      if (auto v = t.get("Re")) {
+        if (v->is_string())
+          text(c, *v, "set.Re", {"auto"}), ch.Re = 0.0;
+        else
+          ch.Re = number(c, *v, "set.Re", 1e-6, 1e4);
+      }
+      if (auto v = t.get("kernel")) ch.kernel = text(c, *v, "set.kernel", kernels);
+      for (const char* k : {"enable", "disable"})
+        if (auto v = t.get(k)) {
+          const toml::array* names_list = v->as_array();
+          const std::string key = std::string("set.") + k;
+          if (!names_list) c.fail(v->source(), key, "must be a list of effects");
+          for (const toml::node& name : *names_list)
+            (k[0] == 'e' ? ch.enable : ch.disable).push_back(text(c, name, key, effects));
+        }
       if (auto v = t.get("view")) ch.view = text(c, *v, "set.view", views);
       if (auto v = t.get("colour")) ch.colour = text(c, *v, "set.colour", colours);
       if (auto v = t.get("flow")) ch.flow = text(c, *v, "set.flow", flows);

@@ -10,7 +10,8 @@
 //   [capture]    every (t*), t_end (t*), size = "WxH", outputs = ["frames", "movie", "results"],
 //                tstar_per_second (movie pace), png = "fast" | "small"
 //   [[variant]]  label, [variant.overrides]: several cells side by side (up to 4), one solver each
-//   [[set]]      t (t*), and any of: G, theta0_deg, mesh_level, view = "3d" | "profile",
+//   [[set]]      t (t*), and any of: G, theta0_deg, mesh_level, bending, Re (a number or "auto"),
+//                kernel, enable / disable (lists of effects), view = "3d" | "profile",
 //                colour, flow, azimuth, elevation, distance, panel (shown or hidden)
 //   [[figure]]   name, view = "3d" | "profile" | "montage" | "plot", t (a t* or a list), colour,
 //                flow, montage_3d, runs = "all" | "first": rendered from the results at the end
@@ -29,8 +30,11 @@ struct RecordingError : std::runtime_error {
 // One timeline entry: what changes at t*. Unset fields keep their value.
 struct Change {
   double t = 0;
-  std::optional<double> G, theta0_deg;
+  std::optional<double> G, theta0_deg, bending;
+  std::optional<double> Re;  // 0: "auto"
   std::optional<int> mesh_level;
+  std::optional<std::string> kernel;
+  std::vector<std::string> enable, disable;  // effects switched on / off
   std::optional<std::string> view, colour, flow;
   std::optional<float> azimuth, elevation, distance;
   std::optional<bool> panel;

@@ -215,6 +215,91 @@ async function main() {
   const dump = spawnSync("h5dump", ["-a", "/status", h5], { encoding: "utf8" });
   assert.equal(dump.status, 0, `results.h5 opens: ${dump.stderr}`);
   console.log("ok: SIGTERM -> exit 0, results.h5 whole");
+  await recordAndReplay();
+}
+
+// Record a live session with two changes (G typed while paused at t* = 0, the area constraint
+// switched off while running), stop, replay it with `rbcx play`: the replay's time series equal
+// the live session's results.h5 bit for bit. The server runs with the default threads, as play does.
+async function recordAndReplay() {
+  const dir = path.join(outDir, "record");
+  const srv = spawn(rbcx, ["serve", scene, "--set", "cell.mesh_level=3", "--port", "0", "--out", dir],
+                    { stdio: ["ignore", "pipe", "pipe"] });
+  let so = "", se = "", code = null;
+  srv.stdout.on("data", (d) => (so += d));
+  srv.stderr.on("data", (d) => (se += d));
+  const done = new Promise((r) => srv.on("exit", (c, sig) => { code = c ?? sig; r(); }));
+  try {
+    const url = await until("the second server's URL", () => (so.match(/open (http\S+)/) || [])[1], 60000);
+    const base = url.split("?")[0], token = new URL(url).searchParams.get("token");
+    const status = async () => (await fetch(`${base}status?token=${token}`)).json();
+    browser = await chromium.launch({
+      executablePath: chromiumPath,
+      args: ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
+             "--disable-component-update", "--disable-sync"],
+    });
+    const page = await browser.newPage({ viewport: { width: 1280, height: 760 } });
+    await page.goto(url);
+    await page.waitForFunction(() => window.rbcx.frames >= 1, null, { timeout: 30000 });
+    const box = await page.locator("#view").boundingBox();
+    let s = await status();
+    const click = async (name, fx = 0.5) => {
+      const w = s.panel.widgets[name];
+      await page.mouse.click(box.x + w[0] + fx * (w[2] - w[0]), box.y + (w[1] + w[3]) / 2);
+    };
+    await click("record");
+    await until("recording", async () => (await status()).recording);
+    // Change 1, at t* = 0: G = 0.3, typed.
+    await page.keyboard.down("Control");
+    await click("G");
+    await page.keyboard.up("Control");
+    await page.keyboard.press("Control+a");
+    await page.keyboard.type("0.3");
+    await page.keyboard.press("Enter");
+    await until("G = 0.3", async () => Math.abs((await status()).G - 0.3) < 1e-12);
+    await click("play");
+    await until("t* > 0.08", async () => (await status()).t_star > 0.08, 60000);
+    // Change 2, while running: the area constraint off.
+    s = await status();
+    await click("effect:area_constraint", 0.1);
+    await until("area_constraint off", async () => (await status()).effects.area_constraint === false);
+    await until("t* > 0.2", async () => (await status()).t_star > 0.2, 60000);
+    s = await status();
+    await click("record");
+    s = await until("the recording written", async () => { const t = await status(); return t.last_recording && t; });
+    await page.screenshot({ path: path.join(outDir, "5_recorded.png") });
+    await browser.close();
+    browser = null;
+    srv.kill("SIGTERM");
+    await Promise.race([done, sleep(60000)]);
+    assert.equal(code, 0, "the recording server exits 0 on SIGTERM");
+    const rec = fs.readFileSync(s.last_recording, "utf8");
+    assert.match(rec, /G = 0\.29999999999999999|G = 0\.3\b/, "the typed G is in the recording");
+    assert.match(rec, /disable = \["area_constraint"\]/, "the switched effect is in the recording");
+    // The replay.
+    const replay = path.join(outDir, "replay");
+    const play = spawnSync(rbcx, ["play", s.last_recording, "--out", replay], { encoding: "utf8", timeout: 300000 });
+    assert.equal(play.status, 0, `rbcx play replays the recording: ${play.stderr}`);
+    const cmp = spawnSync("/usr/bin/python3", ["-c", `
+import sys, h5py, numpy as np
+live, rep = h5py.File(sys.argv[1], "r"), h5py.File(sys.argv[2], "r")
+n = len(rep["/timeseries/t_star"])
+assert n >= 3, n
+assert len(live["/timeseries/t_star"]) >= n
+for k in rep["/timeseries"]:
+    if k == "wall_seconds":
+        continue
+    a, b = live["/timeseries"][k][:n], rep["/timeseries"][k][:n]
+    assert np.array_equal(a, b, equal_nan=True), (k, a, b)
+print(n, "rows equal in", len(rep["/timeseries"]) - 1, "series")
+`, path.join(dir, "results.h5"), path.join(replay, "results.h5")],
+                          { encoding: "utf8", env: { ...process.env, HDF5_USE_FILE_LOCKING: "FALSE" } });
+    assert.equal(cmp.status, 0, `the replay's time series equal the live session's: ${cmp.stderr}`);
+    console.log(`ok: recorded ${path.basename(s.last_recording)} (t* 0 to ${s.t_star.toFixed(3)}), replayed: ${cmp.stdout.trim()}`);
+  } finally {
+    if (code === null) srv.kill("SIGKILL");
+    if (se && process.exitCode) console.error(se.slice(-2000));
+  }
 }
 
 try {
