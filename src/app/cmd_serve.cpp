@@ -274,6 +274,8 @@ int serve(const ServeArgs& args) {
   render::Image previous;
   long rendered = 0;
   int viewers = 0;
+  view::NodeScalar scale_of = view::NodeScalar::none;
+  double scale_lo = NAN, scale_hi = NAN, scale_t = 0;
   const float panel_width = std::max(260.0f, pv.width_fraction * args.width) + 16;
 
   // Recording: every change the solver applied since t* = 0 (or the last reset) is kept, since a
@@ -407,6 +409,16 @@ int serve(const ServeArgs& args) {
       // The frame: the cell on the left, the panel on the right (as `rbcx play` lays it out).
       view::ViewOptions o = look;
       o.width = args.width - static_cast<int>(panel_width);
+      // A colour map keeps one scale over the run (since it was chosen, or the cell restarted),
+      // so colours compare from frame to frame.
+      if (look.colour != view::NodeScalar::none) {
+        if (look.colour != scale_of || latest.t_star < scale_t) scale_of = look.colour, scale_lo = scale_hi = NAN;
+        const auto [lo, hi] = view::colour_range({&latest.snapshot}, look.colour);
+        scale_lo = std::isfinite(scale_lo) ? std::min(scale_lo, lo) : lo;
+        scale_hi = std::isfinite(scale_hi) ? std::max(scale_hi, hi) : hi;
+        scale_t = latest.t_star;
+        o.colour_lo = scale_lo, o.colour_hi = scale_hi, o.colour_scale = "over the run";
+      }
       view::Frame frame =
           pv.view == "profile" ? view::view_profile(latest.snapshot, o) : view::view_3d(latest.snapshot, o);
       frame.width = args.width;

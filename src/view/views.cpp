@@ -1,5 +1,7 @@
 #include "view/views.hpp"
 
+#include <tuple>
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -66,16 +68,16 @@ Mesh3 membrane(const Snapshot& s, const ViewOptions& o, Legend& legend) {
   m.colour.assign(static_cast<std::size_t>(n), membrane_red);
   if (o.colour != NodeScalar::none) {
     const std::vector<double> v = node_scalar(s, o.colour);
-    const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
     // Strains and heights change sign: a diverging map centred on zero; tension: sequential.
     legend.diverging = o.colour != NodeScalar::tension;
-    const double span = std::max({std::abs(*lo), std::abs(*hi), 1e-12});
-    legend.lo = legend.diverging ? -span : *lo;
-    legend.hi = legend.diverging ? span : std::max(*hi, *lo + 1e-12);
+    const bool fixed = std::isfinite(o.colour_lo) && std::isfinite(o.colour_hi);
+    const auto [lo, hi] = fixed ? std::pair<double, double>{o.colour_lo, o.colour_hi} : colour_range({&s}, o.colour);
+    legend.lo = lo;
+    legend.hi = hi;
+    const double span = std::max(hi - lo, 1e-12);
     for (int i = 0; i < n; ++i) {
-      const double t = v[static_cast<std::size_t>(i)];
-      m.colour[static_cast<std::size_t>(i)] =
-          legend.diverging ? diverging(t / span) : viridis((t - legend.lo) / (legend.hi - legend.lo));
+      const double t = std::clamp((v[static_cast<std::size_t>(i)] - lo) / span, 0.0, 1.0);
+      m.colour[static_cast<std::size_t>(i)] = legend.diverging ? diverging(2 * t - 1) : viridis(t);
     }
   }
   for (const auto& t : s.triangles)
@@ -83,6 +85,25 @@ Mesh3 membrane(const Snapshot& s, const ViewOptions& o, Legend& legend) {
   m.wireframe = o.wireframe;
   return m;
 }
+
+}  // namespace
+
+std::pair<double, double> colour_range(const std::vector<const Snapshot*>& shots, NodeScalar what) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const Snapshot* s : shots) {
+    const std::vector<double> v = node_scalar(*s, what);
+    for (double x : v)
+      if (std::isfinite(x)) lo = std::min(lo, x), hi = std::max(hi, x);
+  }
+  if (!(lo <= hi)) lo = hi = 0;
+  if (what != NodeScalar::tension) {
+    const double span = std::max({std::abs(lo), std::abs(hi), 1e-12});
+    return {-span, span};
+  }
+  return {lo, std::max(hi, lo + 1e-12)};
+}
+
+namespace {
 
 // A UV sphere for the marker.
 Mesh3 sphere(const Eigen::Vector3f& c, float r, Rgba colour) {
@@ -130,7 +151,7 @@ std::vector<Streamline> flow_lines(const Snapshot& s, const ViewOptions& o, doub
   return streamlines(f, so);
 }
 
-void colour_bar(Layer2& l, const Legend& g, NodeScalar what, Eigen::Vector2f at, float size) {
+void colour_bar(Layer2& l, const Legend& g, NodeScalar what, Eigen::Vector2f at, float size, const std::string& scale = "") {
   const int steps = 32;
   const float w = 12 * size, h = 0.8f * size;
   for (int k = 0; k < steps; ++k) {
@@ -141,7 +162,8 @@ void colour_bar(Layer2& l, const Legend& g, NodeScalar what, Eigen::Vector2f at,
   l.rects.push_back({at, at + Eigen::Vector2f(w, h), ink, false});
   l.texts.push_back({at + Eigen::Vector2f(0, h + 2), format("%.3g", g.lo), ink, 0.8f * size, Align::left});
   l.texts.push_back({at + Eigen::Vector2f(w, h + 2), format("%.3g", g.hi), ink, 0.8f * size, Align::right});
-  l.texts.push_back({at + Eigen::Vector2f(0.5f * w, -1.1f * size), legend(what), ink, 0.8f * size, Align::centre});
+  const std::string title = scale.empty() ? std::string(legend(what)) : std::string(legend(what)) + " (scale " + scale + ")";
+  l.texts.push_back({at + Eigen::Vector2f(0.5f * w, -1.1f * size), title, ink, 0.8f * size, Align::centre});
 }
 
 // An arrow along x in the plane z = 0, for the direction of the imposed shear.
@@ -201,7 +223,8 @@ Panel panel_3d(const Snapshot& s, const ViewOptions& o, Eigen::Vector2f min, Eig
     p.overlay.texts.push_back(caption(s, min + Eigen::Vector2f(0.6f * size, 0.5f * size), size));
   }
   if (o.colour != NodeScalar::none)
-    colour_bar(p.overlay, legend, o.colour, Eigen::Vector2f(max.x() - 13 * size, max.y() - 2.6f * size), size);
+    colour_bar(p.overlay, legend, o.colour, Eigen::Vector2f(max.x() - 13 * size, max.y() - 2.6f * size), size,
+               o.colour_scale);
   return p;
 }
 
@@ -368,9 +391,18 @@ Frame view_montage(const std::vector<Snapshot>& shots, const ViewOptions& o, boo
   const int rows = (n + cols - 1) / cols;
   const float w = float(o.width) / cols, h = float(o.height) / rows;
   const float size = std::min(text_size(o.height), 0.05f * std::min(w, h));
+  // One colour scale for every panel, so that colours compare across t* (a scale per panel
+  // showed round-off at t* = 0 as the full range).
+  ViewOptions shared = o;
+  if (o.colour != NodeScalar::none && !(std::isfinite(o.colour_lo) && std::isfinite(o.colour_hi))) {
+    std::vector<const Snapshot*> all;
+    for (const Snapshot& s : shots) all.push_back(&s);
+    std::tie(shared.colour_lo, shared.colour_hi) = colour_range(all, o.colour);
+    if (shared.colour_scale.empty()) shared.colour_scale = "shared by all panels";
+  }
   for (int k = 0; k < n; ++k) {
     const Eigen::Vector2f min(w * (k % cols), h * (k / cols)), max = min + Eigen::Vector2f(w, h);
-    ViewOptions ok = o;
+    ViewOptions ok = shared;
     ok.caption = false;
     const std::string title = format("t* = %.2f", shots[k].t_star);
     Panel p = three_d ? panel_3d(shots[k], ok, min, max, size) : panel_profile(shots[k], ok, min, max, size, title);

@@ -4,7 +4,9 @@
 //   profile  the cross-section with z = 0 as a curve, with the marker (seed Figs. 11 and 14)
 //   montage  profiles or 3-D views at several t* side by side (seed Figs. 12 and 16)
 //   plot     D_xy(t*) and theta(t*), several runs and reference curves overlaid (Figs. 6-15)
+#include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "view/camera.hpp"
@@ -28,12 +30,20 @@ struct ViewOptions {
   int width = 1280, height = 720;
   Orbit orbit;
   NodeScalar colour = NodeScalar::none;
+  // A fixed colour scale (both finite): several panels, or the frames of a live view, then
+  // share one scale, and the colour bar says which (`colour_scale`, e.g. "over the run").
+  double colour_lo = NAN, colour_hi = NAN;
+  std::string colour_scale;
   bool wireframe = false;
   Flow flow = Flow::lab;
   double streamline_separation = 0.25;  // in R
   bool caption = true;
   double half_window = 2.2;             // profile view: shows [-w, w] in x/R (y follows the aspect)
 };
+
+// The range of a colour map's quantity over snapshots (for a shared scale), as the colour bar
+// would show it: symmetric about 0 for the signed quantities.
+std::pair<double, double> colour_range(const std::vector<const Snapshot*>& s, NodeScalar what);
 
 Frame view_3d(const Snapshot& s, const ViewOptions& o);
 Frame view_profile(const Snapshot& s, const ViewOptions& o);

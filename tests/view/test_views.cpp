@@ -1,7 +1,9 @@
 // The view layer without GL: sections, colour fields, ticks, plot layout.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "membrane/shapes.hpp"
 #include "view/colour.hpp"
@@ -86,4 +88,42 @@ TEST(Plot, SeriesPointsMapThroughTheAxes) {
                                  axes[0].max.y() - (axes[0].max.y() - axes[0].min.y()) * (0.1f * (k + 1)) / 0.5f);
     EXPECT_LT((curve->point[static_cast<std::size_t>(k)] - expect).norm(), 1e-3);
   }
+}
+
+// A montage shares one colour scale: the unstretched panel (tension only round-off) shows the
+// same range as the stretched one, and the bar says the scale is shared (issue 17's finding).
+TEST(Montage, PanelsShareOneColourScale) {
+  Snapshot rest = sphere_snapshot(2), stretched = rest;
+  rest.C = stretched.C = 10;
+  stretched.positions *= 1.05;
+  stretched.t_star = 1;
+  ViewOptions o;
+  o.colour = NodeScalar::tension;
+  const Frame f = view_montage({rest, stretched}, o, true);
+  ASSERT_EQ(f.panels.size(), 2u);
+  auto bar_texts = [](const Panel& p) {
+    std::vector<std::string> t;
+    for (const Text2& x : p.overlay.texts) t.push_back(x.text);
+    return t;
+  };
+  const auto a = bar_texts(f.panels[0]), b = bar_texts(f.panels[1]);
+  const auto range = colour_range({&rest, &stretched}, NodeScalar::tension);
+  EXPECT_GT(range.second, 0.1);
+  bool shared_title = false, hi_shown = false;
+  char hi[32];
+  std::snprintf(hi, sizeof hi, "%.3g", range.second);
+  for (const std::string& t : a) {
+    shared_title = shared_title || t.find("shared by all panels") != std::string::npos;
+    hi_shown = hi_shown || t == hi;
+  }
+  EXPECT_TRUE(shared_title);
+  EXPECT_TRUE(hi_shown) << "the t* = 0 panel shows the stretched panel's maximum " << hi;
+  // Both panels' bars carry the same texts except the panel title.
+  EXPECT_EQ(std::count(a.begin(), a.end(), std::string(hi)), std::count(b.begin(), b.end(), std::string(hi)));
+  // A fixed scale is kept as given.
+  o.colour_lo = 0, o.colour_hi = 2;
+  const Frame g = view_montage({rest, stretched}, o, true);
+  bool two = false;
+  for (const Text2& x : g.panels[0].overlay.texts) two = two || x.text == "2";
+  EXPECT_TRUE(two);
 }
