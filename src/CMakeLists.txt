@@ -143,6 +143,7 @@ rbcx_target_defaults(rbcx_run)
 add_library(rbcx_ui STATIC
   ui/recording.cpp
   ui/recording_writer.cpp
+  ui/results_panel.cpp
   ui/panel.cpp)
 target_include_directories(rbcx_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rbcx_ui PUBLIC rbcx_run rbcx_render Threads::Threads PRIVATE tomlplusplus::tomlplusplus)
@@ -206,7 +207,9 @@ add_executable(rbcx
   app/cmd_sweep.cpp
   app/sweep_run.cpp
   app/sweep_figures.cpp
-  app/cmd_serve.cpp)
+  app/cmd_serve.cpp
+  app/serve_shared.cpp
+  app/serve_results.cpp)
 target_compile_definitions(rbcx PRIVATE RBCX_VERSION="${PROJECT_VERSION}" RBCX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(rbcx PRIVATE rbcx_perf rbcx_scene rbcx_io rbcx_render rbcx_ui rbcx_study rbcx_sweepplan rbcx_serve
                       tomlplusplus::tomlplusplus)

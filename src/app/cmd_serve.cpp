@@ -18,6 +18,7 @@
 
 #include "app/commands.hpp"
 #include "app/run_output.hpp"
+#include "app/serve_shared.hpp"
 #include "render/jpeg.hpp"
 #include "render/renderer.hpp"
 #include "run/session.hpp"
@@ -29,10 +30,6 @@
 #include "ui/recording.hpp"
 #include "ui/recording_writer.hpp"
 #include "view/views.hpp"
-
-namespace rbcx::serve {
-extern const char* const page_html;  // assets/serve.html, embedded by cmake/EmbedPage.cmake
-}
 
 namespace rbcx::app {
 
@@ -54,65 +51,6 @@ const char* serve_usage =
     "A recording's scene and overrides are used (its timeline is not played). The session writes\n"
     "DIR/results.h5 (DIR defaults to rbcx-out/serve-NAME). --port 0 picks a free port. Ctrl-C stops\n"
     "it; the results are written whole.\n";
-
-std::atomic<int> serve_signal{0};
-extern "C" void on_serve_signal(int sig) { serve_signal = sig; }
-
-struct ServeArgs {
-  std::string path, host = "127.0.0.1", out;
-  int port = 8080, threads = 0, width = 1280, height = 720;
-  std::vector<std::string> overrides;
-};
-
-// Encodes the newest rendered image on its own thread; an image not yet taken is replaced.
-class Encoder {
- public:
-  explicit Encoder(Server& s) : server_(s), thread_([this] { loop(); }) {}
-  ~Encoder() {
-    {
-      std::lock_guard<std::mutex> g(m_);
-      stop_ = true;
-    }
-    cv_.notify_all();
-    thread_.join();
-  }
-  void submit(render::Image img) {
-    {
-      std::lock_guard<std::mutex> g(m_);
-      slot_ = std::move(img);
-      full_ = true;
-    }
-    cv_.notify_all();
-  }
-  long encoded() const { return encoded_; }
-  long last_bytes() const { return last_bytes_; }
-
- private:
-  void loop() {
-    render::JpegEncoder jpeg(80);
-    for (;;) {
-      render::Image img;
-      {
-        std::unique_lock<std::mutex> l(m_);
-        cv_.wait(l, [&] { return stop_ || full_; });
-        if (stop_) return;
-        img = std::move(slot_);
-        full_ = false;
-      }
-      auto bytes = std::make_shared<const std::vector<std::uint8_t>>(jpeg.encode(img));
-      last_bytes_ = static_cast<long>(bytes->size());
-      ++encoded_;
-      server_.publish(std::move(bytes));
-    }
-  }
-  Server& server_;
-  std::mutex m_;
-  std::condition_variable cv_;
-  render::Image slot_;
-  bool full_ = false, stop_ = false;
-  std::atomic<long> encoded_{0}, last_bytes_{0};
-  std::thread thread_;
-};
 
 // A recording names its scene at the top level (`scene = "..."`); a scene file has none.
 bool is_recording(const std::string& path) {
@@ -149,18 +87,6 @@ std::optional<ui::Change> change_of(const run::Command& c) {
   return ch;
 }
 
-// Writes `text` to `path` whole: a temporary file renamed over it.
-void write_whole(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".partial";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    f << text;
-    f.flush();
-    if (!f) throw std::runtime_error("cannot write " + tmp);
-  }
-  fs::rename(tmp, path);
-}
-
 // The panel's actions as session commands, and the view changes it asks for.
 void apply_actions(const ui::PanelActions& a, const run::Frame& f, run::Session& s, ui::PanelView& pv,
                    view::ViewOptions& look) {
@@ -185,6 +111,10 @@ void apply_actions(const ui::PanelActions& a, const run::Frame& f, run::Session&
 }
 
 int serve(const ServeArgs& args) {
+  if (fs::path(args.path).extension() == ".h5") {
+    if (!args.overrides.empty()) throw UsageError{"serve", "--set changes a scene; a results file is shown as it was saved"};
+    return serve_results(args);
+  }
   // What to run: a scene, or a recording's scene with its overrides.
   std::string scene_path = args.path;
   std::vector<std::string> overrides;
@@ -219,37 +149,24 @@ int serve(const ServeArgs& args) {
   // Shared between this thread (writes) and the server's /status (reads).
   std::mutex status_mutex;
   LiveStatus status;
-  ServerOptions sopt;
-  sopt.host = args.host;
-  sopt.port = args.port;
-  sopt.token = serve::new_token();
-  sopt.page = serve::page_html;
-  sopt.frame_width = args.width;
-  sopt.frame_height = args.height;
   std::unique_ptr<Server> server;
-  server = std::make_unique<Server>(sopt, [&] {
-    LiveStatus s;
-    {
-      std::lock_guard<std::mutex> g(status_mutex);
-      s = status;
-    }
-    s.clients = server->clients();
-    s.frames_sent = server->frames_sent();
-    s.bytes_sent = server->bytes_sent();
-    s.bad_messages = server->bad_messages();
-    return serve::to_json(s);
-  });
-  if (args.host != "127.0.0.1" && args.host != "localhost" && args.host != "::1")
-    std::fprintf(stderr,
-                 "warning: --host %s exposes this session to the network: anyone who can reach port %d and has the "
-                 "token can drive the solver, see the cell and write results under %s\n",
-                 args.host.c_str(), server->port(), out.c_str());
-  std::printf("rbcx serve: %s\nopen http://%s:%d/?token=%s\n", scene_path.c_str(),
-              args.host == "0.0.0.0" ? "127.0.0.1" : args.host.c_str(), server->port(), sopt.token.c_str());
-  std::fflush(stdout);
+  server = open_server(
+      args,
+      [&] {
+        LiveStatus s;
+        {
+          std::lock_guard<std::mutex> g(status_mutex);
+          s = status;
+        }
+        s.clients = server->clients();
+        s.frames_sent = server->frames_sent();
+        s.bytes_sent = server->bytes_sent();
+        s.bad_messages = server->bad_messages();
+        return serve::to_json(s);
+      },
+      scene_path, out);
 
-  std::signal(SIGINT, on_serve_signal);
-  std::signal(SIGTERM, on_serve_signal);
+  catch_stop_signals();
   session.start();
   yield_to_solver();
   // Live frames: no multisampling (a quarter of the fill work; recordings keep it).
@@ -269,8 +186,7 @@ int serve(const ServeArgs& args) {
   view::ViewOptions look;
   look.width = args.width;
   look.height = args.height;
-  bool orbiting = false;
-  float drag_x = 0, drag_y = 0;
+  Pointer pointer;
   render::Image previous;
   long rendered = 0;
   int viewers = 0;
@@ -342,7 +258,7 @@ int serve(const ServeArgs& args) {
     if (last_actions.toggle_record) toggle_record();
     pv.recording = recording;
   };
-  while (!serve_signal) {
+  while (!serve_stop()) {
     bool dirty = false;
     run::Frame f;
     while (session.try_next(f, &ended)) latest = std::move(f), have = dirty = true;
@@ -354,36 +270,11 @@ int serve(const ServeArgs& args) {
     pv.paused = latest.paused;
     pv.speed = latest.speed;
     // Input: into ImGui, one frame per press or release; drags outside the panel orbit.
-    for (const InputEvent& e : events) {
-      dirty = true;
-      if (debug) std::fprintf(stderr, "serve: event %d at %.1f %.1f button %d\n", static_cast<int>(e.kind), e.x, e.y, e.button);
-      const bool outside = e.x < args.width - panel_width;
-      if (e.kind == InputEvent::Kind::down && e.button == 0 && outside) {
-        orbiting = true, drag_x = e.x, drag_y = e.y;
-        continue;
-      }
-      if (orbiting && (e.kind == InputEvent::Kind::move || e.kind == InputEvent::Kind::up)) {
-        look.orbit.azimuth_deg = std::remainder(look.orbit.azimuth_deg - 0.4f * (e.x - drag_x), 360.0f);
-        look.orbit.elevation_deg = std::clamp(look.orbit.elevation_deg + 0.4f * (e.y - drag_y), -89.0f, 89.0f);
-        drag_x = e.x, drag_y = e.y;
-        if (e.kind == InputEvent::Kind::up) orbiting = false;
-        continue;
-      }
-      if (e.kind == InputEvent::Kind::wheel && outside) {
-        look.orbit.distance = std::clamp(look.orbit.distance * std::pow(1.1f, e.wheel), 2.0f, 40.0f);
-        continue;
-      }
-      // A press or release lands where the pointer is: ImGui first sees it move there (a slider
-      // being dragged takes that value), then sees the button change.
-      if (e.kind == InputEvent::Kind::down || e.kind == InputEvent::Kind::up) {
-        InputEvent to = e;
-        to.kind = InputEvent::Kind::move;
-        serve::feed(to);
-        renderer.ui_only(args.width, args.height, widgets);
-      }
-      serve::feed(e);
-      if (serve::needs_own_frame(e)) renderer.ui_only(args.width, args.height, widgets);
-    }
+    if (!events.empty()) dirty = true;
+    if (debug)
+      for (const InputEvent& e : events)
+        std::fprintf(stderr, "serve: event %d at %.1f %.1f button %d\n", static_cast<int>(e.kind), e.x, e.y, e.button);
+    take_input(events, args.width - panel_width, look.orbit, pointer, renderer, args.width, args.height, widgets);
     take_applied();
     // View and camera changes go into the recording at the frame where they show.
     if (recording) {
@@ -459,7 +350,7 @@ int serve(const ServeArgs& args) {
       encoder.submit(std::move(img));
     }
   }
-  std::printf("rbcx serve: stopping (%s); results in %s\n", serve_signal ? "signal" : "the run ended", out.c_str());
+  std::printf("rbcx serve: stopping (%s); results in %s\n", serve_stop() ? "signal" : "the run ended", out.c_str());
   session.stop();
   return 0;
 }

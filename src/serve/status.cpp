@@ -62,6 +62,10 @@ std::string to_json(const LiveStatus& s) {
     j += v;
   };
   auto b = [](bool v) { return std::string(v ? "true" : "false"); };
+  field("mode", json_string(s.mode));
+  field("snapshot", std::to_string(s.snapshot));
+  field("snapshots", std::to_string(s.snapshots));
+  field("last_export", json_string(s.last_export));
   field("t_star", num(s.t_star));
   field("steps", std::to_string(s.steps));
   field("frame_index", std::to_string(s.frame_index));

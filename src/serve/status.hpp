@@ -10,6 +10,9 @@
 namespace rbcx::serve {
 
 struct LiveStatus {
+  std::string mode = "live";  // "live" (a scene) or "results" (a saved run)
+  int snapshot = -1, snapshots = 0;  // results: the snapshot shown, of how many
+  std::string last_export;  // results: the latest PNG or movie written
   // The solver (the latest frame's values).
   double t_star = 0;
   long steps = 0, frame_index = -1;

@@ -216,6 +216,70 @@ async function main() {
   assert.equal(dump.status, 0, `results.h5 opens: ${dump.stderr}`);
   console.log("ok: SIGTERM -> exit 0, results.h5 whole");
   await recordAndReplay();
+  await viewResults();
+}
+
+// A results file: the viewer's timeline scrubs through the snapshots (the picture and t*
+// change), and Export PNG / Export movie write what is on screen, whole.
+async function viewResults() {
+  const dir = path.join(outDir, "results_viewer");
+  const run = spawnSync(rbcx, ["run", scene, "--set", "cell.mesh_level=2", "--set", "run.t_end=0.5", "--set",
+                               "run.snapshot_every=0.1", "--out", path.join(dir, "run")], { encoding: "utf8", timeout: 300000 });
+  assert.equal(run.status, 0, `a short run for the viewer: ${run.stderr}`);
+  const srv = spawn(rbcx, ["serve", path.join(dir, "run", "results.h5"), "--port", "0", "--out", path.join(dir, "exports")],
+                    { stdio: ["ignore", "pipe", "pipe"] });
+  let so = "", se = "", code = null;
+  srv.stdout.on("data", (d) => (so += d));
+  srv.stderr.on("data", (d) => (se += d));
+  const done = new Promise((r) => srv.on("exit", (c, sig) => { code = c ?? sig; r(); }));
+  try {
+    const url = await until("the viewer's URL", () => (so.match(/open (http\S+)/) || [])[1], 60000);
+    const base = url.split("?")[0], token = new URL(url).searchParams.get("token");
+    const status = async () => (await fetch(`${base}status?token=${token}`)).json();
+    browser = await chromium.launch({
+      executablePath: chromiumPath,
+      args: ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
+             "--disable-component-update", "--disable-sync"],
+    });
+    const page = await browser.newPage({ viewport: { width: 1280, height: 760 } });
+    await page.goto(url);
+    await page.waitForFunction(() => window.rbcx.frames >= 1, null, { timeout: 30000 });
+    let s = await status();
+    assert.equal(s.mode, "results");
+    assert.equal(s.snapshots, 6, "t* = 0, 0.1, ..., 0.5");
+    assert.equal(s.snapshot, 0);
+    const box = await page.locator("#view").boundingBox();
+    const click = async (name, fx = 0.5) => {
+      const w = s.panel.widgets[name];
+      await page.mouse.click(box.x + w[0] + fx * (w[2] - w[0]), box.y + (w[1] + w[3]) / 2);
+    };
+    const frames0 = await page.evaluate(() => window.rbcx.frames);
+    await click("snapshot", 0.98);
+    s = await until("the last snapshot", async () => { const t = await status(); return t.snapshot === 5 && t; });
+    assert.ok(Math.abs(s.t_star - 0.5) < 0.01, `snapshot 5 is at t* = 0.5 (${s.t_star})`);
+    await until("a new frame", async () => (await page.evaluate(() => window.rbcx.frames)) > frames0);
+    await page.screenshot({ path: path.join(outDir, "6_results_viewer.png") });
+    await click("export png");
+    s = await until("the PNG export", async () => { const t = await status(); return t.last_export.endsWith(".png") && t; });
+    const png = fs.readFileSync(s.last_export);
+    assert.equal(png.toString("latin1", 1, 4), "PNG");
+    assert.equal(png.readUInt32BE(16), 1280, "exported at the frame's width");
+    assert.equal(png.readUInt32BE(20), 720);
+    await click("export movie");
+    s = await until("the movie export", async () => { const t = await status(); return t.last_export.endsWith(".mp4") && t; }, 120000);
+    const probe = spawnSync("ffprobe", ["-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
+                                        "stream=nb_read_frames", "-of", "csv=p=0", s.last_export], { encoding: "utf8" });
+    assert.equal(probe.stdout.trim(), "6", `one movie frame per snapshot (${probe.stdout} ${probe.stderr})`);
+    await browser.close();
+    browser = null;
+    srv.kill("SIGTERM");
+    await Promise.race([done, sleep(30000)]);
+    assert.equal(code, 0);
+    console.log(`ok: results viewer scrubbed to t* = ${s.t_star}, exported ${path.basename(png.length ? "snapshot PNG" : "")} and a 6-frame movie`);
+  } finally {
+    if (code === null) srv.kill("SIGKILL");
+    if (process.exitCode) console.error(se.slice(-2000));
+  }
 }
 
 // Record a live session with two changes (G typed while paused at t* = 0, the area constraint

@@ -1,0 +1,75 @@
+#pragma once
+// What the two kinds of `rbcx serve` share (a live session: cmd_serve.cpp; a results file:
+// serve_results.cpp): the arguments, the server with its printed URL, the JPEG encoder thread,
+// and browser input turned into ImGui frames and camera moves.
+#include <atomic>
+#include <condition_variable>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "render/image.hpp"
+#include "render/renderer.hpp"
+#include "serve/server.hpp"
+#include "view/camera.hpp"
+
+namespace rbcx::serve {
+extern const char* const page_html;  // assets/serve.html, embedded by cmake/EmbedPage.cmake
+}
+
+namespace rbcx::app {
+
+struct ServeArgs {
+  std::string path, host = "127.0.0.1", out;
+  int port = 8080, threads = 0, width = 1280, height = 720;
+  std::vector<std::string> overrides;
+};
+
+// `rbcx serve results.h5`: the viewer of a saved run (serve_results.cpp).
+int serve_results(const ServeArgs& a);
+
+// Ctrl-C and SIGTERM set serve_stop(); the loops end at their next turn.
+std::atomic<int>& serve_stop();
+void catch_stop_signals();
+
+// Starts the server (a new token), warns when --host exposes it, and prints the URL.
+std::unique_ptr<serve::Server> open_server(const ServeArgs& a, std::function<std::string()> status,
+                                           const std::string& what, const std::string& out);
+
+// Encodes the newest rendered image on its own thread; an image not yet taken is replaced.
+class Encoder {
+ public:
+  explicit Encoder(serve::Server& s);
+  ~Encoder();
+  void submit(render::Image img);
+  long encoded() const { return encoded_; }
+  long last_bytes() const { return last_bytes_; }
+
+ private:
+  void loop();
+  serve::Server& server_;
+  std::mutex m_;
+  std::condition_variable cv_;
+  render::Image slot_;
+  bool full_ = false, stop_ = false;
+  std::atomic<long> encoded_{0}, last_bytes_{0};
+  std::thread thread_;
+};
+
+// Browser input: a left drag that starts left of `panel_left` orbits the camera and the wheel
+// there zooms; everything else goes into ImGui, with an ImGui frame (no pixels) after each press
+// or release so that none is lost.
+struct Pointer {
+  bool orbiting = false;
+  float x = 0, y = 0;
+};
+void take_input(const std::vector<serve::InputEvent>& events, float panel_left, view::Orbit& orbit, Pointer& p,
+                render::Renderer& r, int width, int height, const std::function<void()>& widgets);
+
+// Writes `text` to `path` whole: a temporary file renamed over it.
+void write_whole(const std::string& path, const std::string& text);
+
+}  // namespace rbcx::app
