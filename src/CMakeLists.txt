@@ -194,6 +194,7 @@ add_executable(rbcx
   app/cmd_bench_step.cpp
   app/cmd_bench_render.cpp
   app/cmd_bench_play.cpp
+  app/cmd_bench_serve.cpp
   app/cmd_check.cpp
   app/cmd_run.cpp
   app/cmd_render.cpp

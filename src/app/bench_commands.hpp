@@ -38,6 +38,7 @@ class BenchArgs {
 
 // The benchmarks, each with argv[0] its own name (cmd_bench dispatches).
 int bench_lattice_cmd(int argc, char** argv);
+int bench_serve_cmd(int argc, char** argv);
 int bench_step_cmd(int argc, char** argv);
 int bench_render_cmd(int argc, char** argv);
 int bench_play_cmd(int argc, char** argv);
