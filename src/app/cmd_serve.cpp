@@ -96,6 +96,7 @@ void apply_actions(const ui::PanelActions& a, const run::Frame& f, run::Session&
   if (a.theta0_deg) post(K::set_theta0, *a.theta0_deg);
   if (a.mesh_level) post(K::set_mesh_level, static_cast<double>(*a.mesh_level));
   if (a.re_auto) post(K::set_Re, f.scene ? f.scene->Re : 0.0, "", *a.re_auto);
+  if (a.Re) post(K::set_Re, *a.Re, "", false);
   if (a.bending) post(K::set_bending, *a.bending);
   if (a.kernel) post(K::set_kernel, 0, *a.kernel);
   for (const auto& [name, on] : a.effects) post(K::set_effect, 0, name, on);
@@ -142,6 +143,11 @@ int serve(const ServeArgs& args) {
   ResultsObserver results(
       [out](int cell) { return out + "/results" + (cell > 0 ? "_restart" + std::to_string(cell) : "") + ".h5"; }, false);
   so.observers.push_back(&results);
+  // The checkpoint, as `rbcx run` keeps it (run.checkpoint_every, and at the stop), with the
+  // scene in force: a live session can be picked up with `rbcx run --resume`.
+  const scene::Scene first = scene::load(scene_path, overrides);
+  Checkpointer checkpoints(out + "/checkpoint.h5", first, false);
+  so.observers.push_back(&checkpoints);
   run::Session session(scene_path, overrides, so);  // parses and checks the scene (throws)
   for (const std::string& w : scene::warnings(session.initial_scene())) std::fprintf(stderr, "warning: %s\n", w.c_str());
   fs::create_directories(out);
@@ -350,6 +356,8 @@ int serve(const ServeArgs& args) {
       encoder.submit(std::move(img));
     }
   }
+  // A recording still open is written, whole, before the session stops.
+  if (recording) toggle_record();
   std::printf("rbcx serve: stopping (%s); results in %s\n", serve_stop() ? "signal" : "the run ended", out.c_str());
   session.stop();
   return 0;

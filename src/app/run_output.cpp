@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "io/checkpoint.hpp"
 #include "io/results_reader.hpp"
 #include "run/snapshot_of.hpp"
 
@@ -132,6 +133,23 @@ void ResultsObserver::end(const run::Runner& r, const run::Outcome& o) {
   out_->finish(r.regime());
   slices_ += out_->slices();
   out_.reset();
+}
+
+void Checkpointer::write(const run::Runner& r, const sim::State& st, long samples, long snapshots) {
+  const auto t0 = clock::now();
+  io::Checkpoint c;
+  c.scene_toml = scene::to_toml(r.scene());
+  c.rbcx_version = RBCX_VERSION;
+  c.steps = st.steps;
+  c.t_star = st.t_star;
+  c.positions = st.X;
+  c.populations = st.populations;
+  c.samples = samples;
+  c.snapshots = snapshots;
+  io::write_checkpoint(path_, c);
+  last_seconds_ = std::chrono::duration<double>(clock::now() - t0).count();
+  last_mb_ = static_cast<double>(std::filesystem::file_size(path_)) / 1e6;
+  ++written_;
 }
 
 }  // namespace rbcx::app

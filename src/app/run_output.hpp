@@ -75,4 +75,56 @@ class ResultsObserver : public run::Observer {
   std::unique_ptr<RunOutput> out_;
 };
 
+// The checkpoint: at the first output after run.checkpoint_every wall-clock minutes (it holds
+// the whole lattice: 200 MB at level 4; 0 means only at the stop), and always at the end; after a
+// failed check, the last state the watchdog passed at a snapshot (a copy of the lattice kept in
+// memory, renewed at each snapshot).
+class Checkpointer : public run::Observer {
+ public:
+  Checkpointer(std::string path, const scene::Scene& sc, bool resumed)
+      : path_(std::move(path)), every_seconds_(60.0 * sc.checkpoint_every), resumed_(resumed) {}
+  void begin(const run::Runner& r) override {
+    if (resumed_ && r.snapshots() > 0) keep(r);
+  }
+  void output(const run::Runner& r, const sim::Diagnostics&, bool snapshot) override {
+    // Snapshots are states worth keeping, and so is a fresh run's first.
+    if (snapshot || r.samples() == 1) keep(r);
+    if (every_seconds_ > 0 && std::chrono::duration<double>(clock::now() - last_).count() > every_seconds_) {
+      write(r, r.simulation().state(), r.samples(), r.snapshots());
+      last_ = clock::now();
+    }
+  }
+  void end(const run::Runner& r, const run::Outcome& o) override {
+    if (o.end != run::End::failed)
+      write(r, r.simulation().state(), r.samples(), r.snapshots());
+    else if (good_.populations.size())
+      write(r, good_, good_samples_, good_snapshots_);
+  }
+
+  // What the last checkpoint cost: its size and the seconds it took to write (the README's
+  // checkpoint cost per level comes from this line of `rbcx run`).
+  double last_mb() const { return last_mb_; }
+  double last_seconds() const { return last_seconds_; }
+  int written() const { return written_; }
+
+ private:
+  using clock = std::chrono::steady_clock;
+  void keep(const run::Runner& r) {
+    good_ = r.simulation().state();
+    good_samples_ = r.samples();
+    good_snapshots_ = r.snapshots();
+  }
+  // The scene in force (a live session's changes included) goes with the state.
+  void write(const run::Runner& r, const sim::State& st, long samples, long snapshots);
+  std::string path_;
+  double last_mb_ = 0, last_seconds_ = 0;
+  int written_ = 0;
+  double every_seconds_;
+  bool resumed_;
+  clock::time_point last_ = clock::now();
+  sim::State good_;
+  long good_samples_ = 0, good_snapshots_ = 0;
+};
+
+
 }  // namespace rbcx::app

@@ -113,6 +113,12 @@ PanelActions draw_panel(const run::Frame& f, const PanelView& v, int W, int H, P
   place(a, "Re auto");
   ImGui::SameLine();
   ImGui::Text("Re = %.3g", sc.Re);
+  // A fixed Re: its own slider (logarithmic), applied when let go.
+  if (v.interactive && !sc.Re_auto) {
+    held_slider("Re", sc.Re, e.Re, e.Re_active, 1e-3, 10.0, "%.4g", ImGuiSliderFlags_Logarithmic);
+    if (ImGui::IsItemDeactivatedAfterEdit()) a.Re = e.Re;
+    place(a, "Re", true);
+  }
   if (held_slider("bending", static_cast<float>(sc.bending), e.bending, e.bending_active, 0.0f, 0.1f, "%.4f", 0))
     a.bending = e.bending;
   place(a, "bending", true);

@@ -30,7 +30,7 @@ struct PanelView {
 // What a person did with the widgets in one ImGui frame (nothing, in a recording: its panel is
 // drawn without input). The caller turns it into session commands and view changes.
 struct PanelActions {
-  std::optional<double> G, theta0_deg, bending, speed;
+  std::optional<double> G, theta0_deg, bending, speed, Re;
   std::optional<bool> re_auto;  // switched: true = auto, false = fixed at the Re in force
   std::optional<int> mesh_level;
   std::optional<std::string> kernel, view, colour;
@@ -45,8 +45,9 @@ struct PanelActions {
 // Values a widget holds while it is being dragged or typed into: the solver has not applied
 // them yet, so the frame's scene would pull the widget back. Kept by the caller across frames.
 struct PanelEdits {
-  double G = 0;
+  double G = 0, Re = 0;
   float theta0 = 0, bending = 0, speed = 0;
+  bool Re_active = false;
   bool G_active = false, theta0_active = false, bending_active = false, speed_active = false;
 };
 

@@ -204,7 +204,12 @@ async function main() {
   await page.screenshot({ path: path.join(outDir, "4_running.png") });
   console.log(`ok: garbage dropped (${s.bad_messages}), running at t* = ${s.t_star.toFixed(3)}, a second viewer came and went`);
 
-  // SIGTERM: a clean stop, and the results file is whole.
+  // SIGTERM: a clean stop, and the results file is whole; the recording still open is written
+  // and the checkpoint kept.
+  s = await status();
+  const rec = widget("record");
+  await page.mouse.click(...at((rec[0] + rec[2]) / 2, (rec[1] + rec[3]) / 2));
+  await until("a recording open", async () => (await status()).recording);
   await browser.close();
   browser = null;
   server.kill("SIGTERM");
@@ -214,7 +219,11 @@ async function main() {
   assert.ok(fs.existsSync(h5), "results.h5 written");
   const dump = spawnSync("h5dump", ["-a", "/status", h5], { encoding: "utf8" });
   assert.equal(dump.status, 0, `results.h5 opens: ${dump.stderr}`);
-  console.log("ok: SIGTERM -> exit 0, results.h5 whole");
+  const open = path.join(outDir, "session", "recording_1.toml");
+  assert.ok(fs.existsSync(open), "the open recording was written at the stop");
+  assert.match(fs.readFileSync(open, "utf8"), /\[capture\][^]*t_end = /);
+  assert.ok(fs.existsSync(path.join(outDir, "session", "checkpoint.h5")), "checkpoint.h5 written at the stop");
+  console.log("ok: SIGTERM -> exit 0, results.h5 whole, the open recording and the checkpoint written");
   await recordAndReplay();
   await viewResults();
 }
