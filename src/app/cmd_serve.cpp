@@ -320,8 +320,13 @@ int serve(const ServeArgs& args) {
           pv.view == "profile" ? view::view_profile(latest.snapshot, o) : view::view_3d(latest.snapshot, o);
       frame.width = args.width;
       frame.height = args.height;
+      const auto r1 = std::chrono::steady_clock::now();
       img = renderer.render(frame, widgets);
       ++rendered;
+      if (debug && rendered % 30 == 0)
+        std::fprintf(stderr, "serve: draw lists %.1f ms, render %.1f ms\n",
+                     std::chrono::duration<double, std::milli>(r1 - r0).count(),
+                     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - r1).count());
     } else {
       renderer.ui_only(args.width, args.height, widgets);  // keeps the panel's widget map current
     }
