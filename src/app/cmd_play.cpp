@@ -102,18 +102,7 @@ int play(const std::string& path, std::string out, const std::string& preset) {
 
   // The timeline: cell changes go to the sessions (applied by the solver at their t*); view
   // changes are applied here, at the first frame at or after their t*.
-  std::vector<run::Command> cell_changes;
-  for (const ui::Change& c : rec.timeline) {
-    using K = run::Command::Kind;
-    if (c.G) cell_changes.push_back({K::set_G, *c.G, "", true, c.t});
-    if (c.theta0_deg) cell_changes.push_back({K::set_theta0, *c.theta0_deg, "", true, c.t});
-    if (c.mesh_level) cell_changes.push_back({K::set_mesh_level, static_cast<double>(*c.mesh_level), "", true, c.t});
-    if (c.bending) cell_changes.push_back({K::set_bending, *c.bending, "", true, c.t});
-    if (c.Re) cell_changes.push_back({K::set_Re, *c.Re, "", *c.Re == 0, c.t});
-    if (c.kernel) cell_changes.push_back({K::set_kernel, 0, *c.kernel, true, c.t});
-    for (const std::string& e : c.enable) cell_changes.push_back({K::set_effect, 0, e, true, c.t});
-    for (const std::string& e : c.disable) cell_changes.push_back({K::set_effect, 0, e, false, c.t});
-  }
+  const std::vector<run::Command> cell_changes = ui::cell_commands(rec.timeline);
 
   // Frames need velocity slices only if some view shows streamlines: the look at the first frame
   // (after the timeline's t* = 0 entries) or any later change to a streamline mode.

@@ -119,15 +119,21 @@ int serve(const ServeArgs& args) {
   // What to run: a scene, or a recording's scene with its overrides.
   std::string scene_path = args.path;
   std::vector<std::string> overrides;
+  std::vector<ui::Change> timeline;  // a recording's: cell changes to the solver, views here
   if (args.path.empty()) {
     // The default: the seed's validation case, at level 3 so that it moves at a live pace.
     scene_path = (fs::path(RBCX_SOURCE_DIR) / "assets" / "scenes" / "validation_G0.2.toml").string();
     overrides.push_back("cell.mesh_level=3");
   } else if (is_recording(args.path)) {
     const ui::Recording rec = ui::load_recording(args.path);
+    if (rec.variants.size() > 1) throw std::runtime_error(args.path + ": a live session shows one cell; this recording has " +
+                                                          std::to_string(rec.variants.size()) + " variants");
     scene_path = rec.scene_path;
     overrides = rec.overrides;
-    std::printf("serve: the recording's scene %s with its overrides (its timeline is not played)\n", scene_path.c_str());
+    if (!rec.variants.empty()) overrides.insert(overrides.end(), rec.variants[0].overrides.begin(), rec.variants[0].overrides.end());
+    timeline = rec.timeline;
+    std::printf("serve: the recording's scene %s, its timeline loaded (%zu entries; Play plays it)\n", scene_path.c_str(),
+                timeline.size());
   }
   overrides.insert(overrides.end(), args.overrides.begin(), args.overrides.end());
   const std::string out =
@@ -140,6 +146,7 @@ int serve(const ServeArgs& args) {
   so.threads = args.threads;
   so.start_paused = true;
   so.open_ended = true;
+  so.timeline = ui::cell_commands(timeline);
   ResultsObserver results(
       [out](int cell) { return out + "/results" + (cell > 0 ? "_restart" + std::to_string(cell) : "") + ".h5"; }, false);
   so.observers.push_back(&results);
@@ -193,6 +200,7 @@ int serve(const ServeArgs& args) {
   look.width = args.width;
   look.height = args.height;
   Pointer pointer;
+  std::size_t next_view = 0;
   render::Image previous;
   long rendered = 0;
   int viewers = 0;
@@ -273,6 +281,17 @@ int serve(const ServeArgs& args) {
     if (ended && !have) break;
     const std::vector<InputEvent> events = server->take_events(dirty ? 0 : 20);
     if (!have) continue;
+    // A recording's view and camera changes, at the first frame at or after their t*.
+    while (next_view < timeline.size() && timeline[next_view].t <= latest.t_star + 1e-9) {
+      const ui::Change& c = timeline[next_view++];
+      if (c.view) pv.view = *c.view;
+      if (c.colour) pv.colour = *c.colour, look.colour = view::parse_node_scalar(*c.colour);
+      if (c.flow) look.flow = view::parse_flow(*c.flow);
+      if (c.azimuth) look.orbit.azimuth_deg = *c.azimuth;
+      if (c.elevation) look.orbit.elevation_deg = *c.elevation;
+      if (c.distance) look.orbit.distance = *c.distance;
+      dirty = true;
+    }
     pv.paused = latest.paused;
     pv.speed = latest.speed;
     // Input: into ImGui, one frame per press or release; drags outside the panel orbit.

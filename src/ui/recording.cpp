@@ -282,4 +282,20 @@ Recording load_recording(const std::string& path, const std::string& preset) {
   return r;
 }
 
+std::vector<run::Command> cell_commands(const std::vector<Change>& timeline) {
+  using K = run::Command::Kind;
+  std::vector<run::Command> out;
+  for (const Change& c : timeline) {
+    if (c.G) out.push_back({K::set_G, *c.G, "", true, c.t});
+    if (c.theta0_deg) out.push_back({K::set_theta0, *c.theta0_deg, "", true, c.t});
+    if (c.mesh_level) out.push_back({K::set_mesh_level, static_cast<double>(*c.mesh_level), "", true, c.t});
+    if (c.bending) out.push_back({K::set_bending, *c.bending, "", true, c.t});
+    if (c.Re) out.push_back({K::set_Re, *c.Re, "", *c.Re == 0, c.t});
+    if (c.kernel) out.push_back({K::set_kernel, 0, *c.kernel, true, c.t});
+    for (const std::string& e : c.enable) out.push_back({K::set_effect, 0, e, true, c.t});
+    for (const std::string& e : c.disable) out.push_back({K::set_effect, 0, e, false, c.t});
+  }
+  return out;
+}
+
 }  // namespace rbcx::ui

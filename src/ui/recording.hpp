@@ -21,6 +21,8 @@
 #include <string>
 #include <vector>
 
+#include "run/session.hpp"
+
 namespace rbcx::ui {
 
 struct RecordingError : std::runtime_error {
@@ -68,5 +70,9 @@ struct Recording {
 
 // Throws RecordingError. `preset` ("" for none) must be one the file defines.
 Recording load_recording(const std::string& path, const std::string& preset = "");
+
+// The timeline's changes to the cell as solver commands at their t* (G, theta0, mesh level,
+// bending, Re, kernel, effects), in timeline order; views and camera are the renderer's.
+std::vector<run::Command> cell_commands(const std::vector<Change>& timeline);
 
 }  // namespace rbcx::ui

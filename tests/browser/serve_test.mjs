@@ -120,7 +120,16 @@ async function main() {
   assert.ok(pressed.G > 0.005 && pressed.G < 0.2, `a press mid-track sets G near 10^-1.5 (${pressed.G})`);
   for (let k = 1; k <= 6; ++k) await page.mouse.move(...at(x(0.5 + 0.05 * k), y));
   await page.mouse.up();
-  s = await until("G to follow the drag", async () => { const t = await status(); return t.G > 0.3 && t; });
+  // The drag's last events may still be on their way when mouse.up() returns: wait for G to
+  // settle (the same in two reads 300 ms apart).
+  let previous = NaN;
+  s = await until("G to follow the drag and settle", async () => {
+    const t = await status();
+    const settled = t.G === previous && t.G > 0.3;
+    previous = t.G;
+    await sleep(300);
+    return settled && t;
+  });
   assert.ok(s.G > 0.5 && s.G < 4, `the solver's G follows the slider to 80% of it (${s.G})`);
   await until("a frame with the new caption", async () => (await region(0, 0, 700, 40)) !== captionBefore);
   await page.screenshot({ path: path.join(outDir, "2_G_dragged.png") });
@@ -226,6 +235,44 @@ async function main() {
   console.log("ok: SIGTERM -> exit 0, results.h5 whole, the open recording and the checkpoint written");
   await recordAndReplay();
   await viewResults();
+}
+
+// A recording served: it starts paused at t* = 0 with its t* = 0 changes in force, and its later
+// changes wait for Play.
+async function serveRecording(recording) {
+  const srv = spawn(rbcx, ["serve", recording, "--port", "0", "--out", path.join(outDir, "served_recording")],
+                    { stdio: ["ignore", "pipe", "pipe"] });
+  let so = "", code = null;
+  srv.stdout.on("data", (d) => (so += d));
+  srv.stderr.on("data", () => {});
+  const done = new Promise((r) => srv.on("exit", (c, sig) => { code = c ?? sig; r(); }));
+  try {
+    const url = await until("the URL", () => (so.match(/open (http\S+)/) || [])[1], 60000);
+    const base = url.split("?")[0], token = new URL(url).searchParams.get("token");
+    const status = async () => (await fetch(`${base}status?token=${token}`)).json();
+    browser = await chromium.launch({ executablePath: chromiumPath,
+      args: ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
+             "--disable-component-update", "--disable-sync"] });
+    const page = await browser.newPage({ viewport: { width: 1280, height: 760 } });
+    await page.goto(url);
+    await page.waitForFunction(() => window.rbcx.frames >= 1, null, { timeout: 30000 });
+    let s = await until("the t* = 0 changes", async () => { const t = await status(); return t.G === 0.3 && t; });
+    assert.equal(s.paused, true);
+    assert.equal(s.t_star, 0);
+    assert.equal(s.effects.area_constraint, true, "the later change waits for Play");
+    const w = s.panel.widgets.play;
+    await page.mouse.click((w[0] + w[2]) / 2, (w[1] + w[3]) / 2);
+    s = await until("the timeline's second change", async () => { const t = await status(); return !t.effects.area_constraint && t; }, 90000);
+    const at = Number(fs.readFileSync(recording, "utf8").match(/t = ([0-9.eE+-]+)\ndisable = \["area_constraint"\]/)[1]);
+    assert.ok(s.t_star >= at - 1e-9, `applied at its t* ${at} (now ${s.t_star})`);
+    await browser.close();
+    browser = null;
+    srv.kill("SIGTERM");
+    await Promise.race([done, sleep(30000)]);
+    console.log(`ok: the recording served: paused at t* = 0 with G = 0.3, area_constraint off at t* = ${s.t_star.toFixed(3)} after Play`);
+  } finally {
+    if (code === null) srv.kill("SIGKILL");
+  }
 }
 
 // A results file: the viewer's timeline scrubs through the snapshots (the picture and t*
@@ -369,6 +416,7 @@ print(n, "rows equal in", len(rep["/timeseries"]) - 1, "series")
                           { encoding: "utf8", env: { ...process.env, HDF5_USE_FILE_LOCKING: "FALSE" } });
     assert.equal(cmp.status, 0, `the replay's time series equal the live session's: ${cmp.stderr}`);
     console.log(`ok: recorded ${path.basename(s.last_recording)} (t* 0 to ${s.t_star.toFixed(3)}), replayed: ${cmp.stdout.trim()}`);
+    await serveRecording(s.last_recording);
   } finally {
     if (code === null) srv.kill("SIGKILL");
     if (se && process.exitCode) console.error(se.slice(-2000));
