@@ -42,15 +42,17 @@ using serve::ServerOptions;
 namespace {
 
 const char* serve_usage =
-    "usage: rbcx serve [SCENE.toml | RECORDING.toml] [--port 8080] [--host 127.0.0.1] [--set key=value]...\n"
-    "                  [--out DIR] [--threads T] [--size WxH]\n"
+    "usage: rbcx serve [SCENE.toml | RECORDING.toml | RESULTS.h5] [--port 8080] [--host 127.0.0.1]\n"
+    "                  [--set key=value]... [--out DIR] [--threads T] [--size WxH]\n"
     "Starts a live session, paused at t* = 0, and serves one page to drive it from a browser: the\n"
     "frames are rendered here offscreen with the panel, and the page sends pointer, wheel and key\n"
     "events back into it (drag outside the panel to orbit, wheel to zoom). It prints the URL with a\n"
     "random token; every request needs it. From another machine: ssh -L 8080:localhost:8080 HOST.\n"
-    "A recording's scene and overrides are used (its timeline is not played). The session writes\n"
-    "DIR/results.h5 (DIR defaults to rbcx-out/serve-NAME). --port 0 picks a free port. Ctrl-C stops\n"
-    "it; the results are written whole.\n";
+    "A recording brings its scene, overrides and timeline (played from Play on). Record / Stop in\n"
+    "the panel writes DIR/recording_N.toml, which `rbcx play` replays step for step. The session\n"
+    "writes DIR/results.h5 and checkpoint.h5 (DIR defaults to rbcx-out/serve-NAME). A results file\n"
+    "is shown as a saved run: a timeline over its snapshots, views, colour maps, PNG and movie\n"
+    "export into DIR. --port 0 picks a free port. Ctrl-C stops it; every file is written whole.\n";
 
 // A recording names its scene at the top level (`scene = "..."`); a scene file has none.
 bool is_recording(const std::string& path) {

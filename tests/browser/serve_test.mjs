@@ -282,7 +282,9 @@ async function viewResults() {
   const run = spawnSync(rbcx, ["run", scene, "--set", "cell.mesh_level=2", "--set", "run.t_end=0.5", "--set",
                                "run.snapshot_every=0.1", "--out", path.join(dir, "run")], { encoding: "utf8", timeout: 300000 });
   assert.equal(run.status, 0, `a short run for the viewer: ${run.stderr}`);
-  const srv = spawn(rbcx, ["serve", path.join(dir, "run", "results.h5"), "--port", "0", "--out", path.join(dir, "exports")],
+  // Bound to every address, so the server warns what that exposes.
+  const srv = spawn(rbcx, ["serve", path.join(dir, "run", "results.h5"), "--port", "0", "--host", "0.0.0.0", "--out",
+                           path.join(dir, "exports")],
                     { stdio: ["ignore", "pipe", "pipe"] });
   let so = "", se = "", code = null;
   srv.stdout.on("data", (d) => (so += d));
@@ -301,6 +303,7 @@ async function viewResults() {
     await page.goto(url);
     await page.waitForFunction(() => window.rbcx.frames >= 1, null, { timeout: 30000 });
     let s = await status();
+    assert.match(se, /warning: --host 0\.0\.0\.0 exposes this session to the network/);
     assert.equal(s.mode, "results");
     assert.equal(s.snapshots, 6, "t* = 0, 0.1, ..., 0.5");
     assert.equal(s.snapshot, 0);

@@ -245,3 +245,38 @@ TEST(Session, SpeedLimitHoldsTheSolverBack) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_GE(wall, 0.29);
 }
+
+// Live, a blow-up does not end the session: the cell stops with the watchdog's reason, the
+// session pauses, and a reset brings back a cell at t* = 0 that runs.
+TEST(Session, ALiveBlowUpPausesWithTheReasonAndResetGoesOn) {
+  // As Runner.ABlowUpEndsTheRunWithTheReason: Es dt/(mu dx) = 250, far above the limit.
+  const std::string scene = fixtures::write_tiny_scene(temp("rbcx_session_blowup"), 0.000002);
+  run::SessionOptions o;
+  o.frame_every = 0.05;
+  o.lossless = true;
+  o.open_ended = true;
+  run::Session s(scene, {"flow.Re=0.009", "cell.shape=\"biconcave\""}, o);
+  s.start();
+  run::Frame f;
+  std::string stopped;
+  for (int k = 0; k < 2000 && stopped.empty(); ++k) {
+    ASSERT_TRUE(s.next(f));
+    ASSERT_TRUE(f.error.empty()) << f.error;
+    for (const std::string& e : f.events)
+      if (e.rfind("stopped: ", 0) == 0) stopped = e;
+  }
+  ASSERT_FALSE(stopped.empty()) << "the blow-up was never reported";
+  EXPECT_TRUE(f.paused);
+  EXPECT_THAT(stopped, ::testing::HasSubstr("reset"));
+  // Back to a workable cell: the membrane 500 times softer again, then a reset.
+  s.post({run::Command::Kind::set_Re, 0, "", true, -1});
+  s.post({run::Command::Kind::set_G, 0.001, "", true, -1});
+  s.post({run::Command::Kind::reset, 0, "", true, -1});
+  s.post({run::Command::Kind::resume, 0, "", true, -1});
+  do {
+    ASSERT_TRUE(s.next(f));
+    ASSERT_TRUE(f.error.empty()) << f.error;
+  } while (f.t_star < 0.1);
+  EXPECT_FALSE(f.paused);
+  s.stop();
+}
