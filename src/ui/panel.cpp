@@ -10,6 +10,7 @@
 
 #include "coupling/delta.hpp"
 #include "sim/effects.hpp"
+#include "ui/panel_window.hpp"
 #include "view/colour.hpp"
 
 namespace rbcx::ui {
@@ -55,13 +56,7 @@ int index_of(const char* const* items, int n, const std::string& v) {
   return 0;
 }
 
-// Remembers where the last widget went, under its label: for a slider or combo its frame
-// (where a click lands on the value), without the label beside it.
-void place(PanelActions& a, std::string label, bool frame_only = false) {
-  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
-  const float x1 = frame_only ? lo.x + ImGui::CalcItemWidth() : hi.x;
-  a.widgets.push_back({std::move(label), {lo.x, lo.y, x1, hi.y}});
-}
+void place(PanelActions& a, std::string label, bool frame_only = false) { ui::place(a.widgets, std::move(label), frame_only); }
 
 // G as a double slider: a typed 0.3 reaches the solver as the double 0.3, not as 0.3f.
 bool held_slider(const char* label, double scene_value, double& held, bool& active, double lo, double hi, const char* fmt,
@@ -87,16 +82,8 @@ PanelActions draw_panel(const run::Frame& f, const PanelView& v, int W, int H, P
   PanelActions a;
   PanelEdits local;
   PanelEdits& e = edits ? *edits : local;
-  ImGuiIO& io = ImGui::GetIO();
-  if (io.Fonts->Fonts.Size > 1) ImGui::PushFont(io.Fonts->Fonts[H >= 900 ? 2 : 1]);
-  const float w = std::max(260.0f, v.width_fraction * W);
-  ImGui::SetNextWindowPos(ImVec2(W - w - 8, 8), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(w, H - 16.0f), ImGuiCond_Always);
-  ImGui::SetNextWindowBgAlpha(0.88f);
-  ImGui::Begin("rbcx", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                                   ImGuiWindowFlags_NoSavedSettings);
-  a.window = {W - w - 8, 8.0f, W - 8.0f, H - 8.0f};
-  ImGui::PushItemWidth(-0.42f * w);
+  a.window = begin_panel_window("rbcx", v.width_fraction, W, H);
+  const float w = a.window[2] - a.window[0];
   // Controls, at the values in force. G and bending change the running cell as they move;
   // theta0 restarts the cell, so it applies when the slider is let go.
   if (held_slider("G", sc.G, e.G, e.G_active, 1e-4, 10.0, "%.4g", ImGuiSliderFlags_Logarithmic))
@@ -198,14 +185,8 @@ PanelActions draw_panel(const run::Frame& f, const PanelView& v, int W, int H, P
   ImGui::Text("cost: %s per t*, %s to t* = %g", duration_text(f.model_seconds_per_tstar).c_str(), duration_text(left).c_str(),
               f.t_end);
   if (!v.message.empty()) ImGui::TextWrapped("%s", v.message.c_str());
-  if (!f.notice.empty()) {
-    ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(170, 60, 0, 255));
-    ImGui::TextWrapped("%s", f.notice.c_str());
-    ImGui::PopStyleColor();
-  }
-  ImGui::PopItemWidth();
-  ImGui::End();
-  if (io.Fonts->Fonts.Size > 1) ImGui::PopFont();
+  notice_text(f.notice);
+  end_panel_window();
   return a;
 }
 

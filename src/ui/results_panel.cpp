@@ -4,31 +4,19 @@
 
 #include <algorithm>
 
+#include "ui/panel_window.hpp"
 #include "view/colour.hpp"
 
 namespace rbcx::ui {
 
 namespace {
-void place(ResultsPanelActions& a, std::string label, bool frame_only = false) {
-  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
-  const float x1 = frame_only ? lo.x + ImGui::CalcItemWidth() : hi.x;
-  a.widgets.push_back({std::move(label), {lo.x, lo.y, x1, hi.y}});
-}
 const char* view_items[] = {"3d", "profile"};
+void place(ResultsPanelActions& a, std::string label, bool frame_only = false) { ui::place(a.widgets, std::move(label), frame_only); }
 }  // namespace
 
 ResultsPanelActions draw_results_panel(const ResultsPanelView& v, int W, int H) {
   ResultsPanelActions a;
-  ImGuiIO& io = ImGui::GetIO();
-  if (io.Fonts->Fonts.Size > 1) ImGui::PushFont(io.Fonts->Fonts[H >= 900 ? 2 : 1]);
-  const float w = std::max(260.0f, v.width_fraction * W);
-  ImGui::SetNextWindowPos(ImVec2(W - w - 8, 8), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(w, H - 16.0f), ImGuiCond_Always);
-  ImGui::SetNextWindowBgAlpha(0.88f);
-  ImGui::Begin("rbcx results", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                                            ImGuiWindowFlags_NoSavedSettings);
-  a.window = {W - w - 8, 8.0f, W - 8.0f, H - 8.0f};
-  ImGui::PushItemWidth(-0.42f * w);
+  a.window = begin_panel_window("rbcx results", v.width_fraction, W, H);
   ImGui::TextWrapped("%s", v.file.c_str());
   ImGui::Text("G = %.4g   mesh level %d", v.G, v.mesh_level);
   ImGui::Separator();
@@ -61,14 +49,8 @@ ResultsPanelActions draw_results_panel(const ResultsPanelView& v, int W, int H) 
   ImGui::Text("D_xy = %.4f   theta = %.2f deg", v.D_xy, v.theta_deg);
   ImGui::TextWrapped("regime: %s", v.regime.empty() ? "(not in this file)" : v.regime.c_str());
   ImGui::TextWrapped("Drag outside the panel to orbit, wheel to zoom. Exports show the view without this panel.");
-  if (!v.message.empty()) {
-    ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(170, 60, 0, 255));
-    ImGui::TextWrapped("%s", v.message.c_str());
-    ImGui::PopStyleColor();
-  }
-  ImGui::PopItemWidth();
-  ImGui::End();
-  if (io.Fonts->Fonts.Size > 1) ImGui::PopFont();
+  notice_text(v.message);
+  end_panel_window();
   return a;
 }
 

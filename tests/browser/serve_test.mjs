@@ -237,25 +237,44 @@ async function main() {
   await viewResults();
 }
 
+// A `rbcx serve` of its own with its page open in a fresh browser: the later checks' set-up.
+// stop() closes the browser and sends SIGTERM, and returns the exit code; kill() is for failures.
+async function servePage(args, what) {
+  const h = { out: "", err: "", code: null };
+  h.srv = spawn(rbcx, ["serve", ...args, "--port", "0"], { stdio: ["ignore", "pipe", "pipe"] });
+  h.srv.stdout.on("data", (d) => (h.out += d));
+  h.srv.stderr.on("data", (d) => (h.err += d));
+  h.done = new Promise((r) => h.srv.on("exit", (c, sig) => { h.code = c ?? sig; r(); }));
+  h.kill = () => { if (h.code === null) h.srv.kill("SIGKILL"); };
+  const url = await until(`${what}'s URL`, () => (h.out.match(/open (http\S+)/) || [])[1], 60000);
+  h.base = url.split("?")[0];
+  h.token = new URL(url).searchParams.get("token");
+  h.status = async () => (await fetch(`${h.base}status?token=${h.token}`)).json();
+  browser = await chromium.launch({
+    executablePath: chromiumPath,
+    args: ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
+           "--disable-component-update", "--disable-sync"],
+  });
+  h.page = await browser.newPage({ viewport: { width: 1280, height: 760 } });
+  await h.page.goto(url);
+  await h.page.waitForFunction(() => window.rbcx.frames >= 1, null, { timeout: 30000 });
+  h.stop = async () => {
+    await browser.close();
+    browser = null;
+    h.srv.kill("SIGTERM");
+    await Promise.race([h.done, sleep(60000)]);
+    return h.code;
+  };
+  return h;
+}
+
 // A recording served: it starts paused at t* = 0 with its t* = 0 changes in force, and its later
 // changes wait for Play.
 async function serveRecording(recording) {
-  const srv = spawn(rbcx, ["serve", recording, "--port", "0", "--out", path.join(outDir, "served_recording")],
-                    { stdio: ["ignore", "pipe", "pipe"] });
-  let so = "", code = null;
-  srv.stdout.on("data", (d) => (so += d));
-  srv.stderr.on("data", () => {});
-  const done = new Promise((r) => srv.on("exit", (c, sig) => { code = c ?? sig; r(); }));
+  let h = null;
   try {
-    const url = await until("the URL", () => (so.match(/open (http\S+)/) || [])[1], 60000);
-    const base = url.split("?")[0], token = new URL(url).searchParams.get("token");
-    const status = async () => (await fetch(`${base}status?token=${token}`)).json();
-    browser = await chromium.launch({ executablePath: chromiumPath,
-      args: ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
-             "--disable-component-update", "--disable-sync"] });
-    const page = await browser.newPage({ viewport: { width: 1280, height: 760 } });
-    await page.goto(url);
-    await page.waitForFunction(() => window.rbcx.frames >= 1, null, { timeout: 30000 });
+    h = await servePage([recording, "--out", path.join(outDir, "served_recording")], "the recording's server");
+    const { page, status } = h;
     let s = await until("the t* = 0 changes", async () => { const t = await status(); return t.G === 0.3 && t; });
     assert.equal(s.paused, true);
     assert.equal(s.t_star, 0);
@@ -265,13 +284,10 @@ async function serveRecording(recording) {
     s = await until("the timeline's second change", async () => { const t = await status(); return !t.effects.area_constraint && t; }, 90000);
     const at = Number(fs.readFileSync(recording, "utf8").match(/t = ([0-9.eE+-]+)\ndisable = \["area_constraint"\]/)[1]);
     assert.ok(s.t_star >= at - 1e-9, `applied at its t* ${at} (now ${s.t_star})`);
-    await browser.close();
-    browser = null;
-    srv.kill("SIGTERM");
-    await Promise.race([done, sleep(30000)]);
+    assert.equal(await h.stop(), 0);
     console.log(`ok: the recording served: paused at t* = 0 with G = 0.3, area_constraint off at t* = ${s.t_star.toFixed(3)} after Play`);
   } finally {
-    if (code === null) srv.kill("SIGKILL");
+    if (h) h.kill();
   }
 }
 
@@ -283,27 +299,13 @@ async function viewResults() {
                                "run.snapshot_every=0.1", "--out", path.join(dir, "run")], { encoding: "utf8", timeout: 300000 });
   assert.equal(run.status, 0, `a short run for the viewer: ${run.stderr}`);
   // Bound to every address, so the server warns what that exposes.
-  const srv = spawn(rbcx, ["serve", path.join(dir, "run", "results.h5"), "--port", "0", "--host", "0.0.0.0", "--out",
-                           path.join(dir, "exports")],
-                    { stdio: ["ignore", "pipe", "pipe"] });
-  let so = "", se = "", code = null;
-  srv.stdout.on("data", (d) => (so += d));
-  srv.stderr.on("data", (d) => (se += d));
-  const done = new Promise((r) => srv.on("exit", (c, sig) => { code = c ?? sig; r(); }));
+  let h = null;
   try {
-    const url = await until("the viewer's URL", () => (so.match(/open (http\S+)/) || [])[1], 60000);
-    const base = url.split("?")[0], token = new URL(url).searchParams.get("token");
-    const status = async () => (await fetch(`${base}status?token=${token}`)).json();
-    browser = await chromium.launch({
-      executablePath: chromiumPath,
-      args: ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
-             "--disable-component-update", "--disable-sync"],
-    });
-    const page = await browser.newPage({ viewport: { width: 1280, height: 760 } });
-    await page.goto(url);
-    await page.waitForFunction(() => window.rbcx.frames >= 1, null, { timeout: 30000 });
+    h = await servePage([path.join(dir, "run", "results.h5"), "--host", "0.0.0.0", "--out", path.join(dir, "exports")],
+                        "the viewer");
+    const { page, status } = h;
     let s = await status();
-    assert.match(se, /warning: --host 0\.0\.0\.0 exposes this session to the network/);
+    assert.match(h.err, /warning: --host 0\.0\.0\.0 exposes this session to the network/);
     assert.equal(s.mode, "results");
     assert.equal(s.snapshots, 6, "t* = 0, 0.1, ..., 0.5");
     assert.equal(s.snapshot, 0);
@@ -329,15 +331,11 @@ async function viewResults() {
     const probe = spawnSync("ffprobe", ["-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
                                         "stream=nb_read_frames", "-of", "csv=p=0", s.last_export], { encoding: "utf8" });
     assert.equal(probe.stdout.trim(), "6", `one movie frame per snapshot (${probe.stdout} ${probe.stderr})`);
-    await browser.close();
-    browser = null;
-    srv.kill("SIGTERM");
-    await Promise.race([done, sleep(30000)]);
-    assert.equal(code, 0);
+    assert.equal(await h.stop(), 0);
     console.log(`ok: results viewer scrubbed to t* = ${s.t_star}, exported ${path.basename(png.length ? "snapshot PNG" : "")} and a 6-frame movie`);
   } finally {
-    if (code === null) srv.kill("SIGKILL");
-    if (process.exitCode) console.error(se.slice(-2000));
+    if (h) h.kill();
+    if (h && process.exitCode) console.error(h.err.slice(-2000));
   }
 }
 
@@ -346,24 +344,10 @@ async function viewResults() {
 // the live session's results.h5 bit for bit. The server runs with the default threads, as play does.
 async function recordAndReplay() {
   const dir = path.join(outDir, "record");
-  const srv = spawn(rbcx, ["serve", scene, "--set", "cell.mesh_level=3", "--port", "0", "--out", dir],
-                    { stdio: ["ignore", "pipe", "pipe"] });
-  let so = "", se = "", code = null;
-  srv.stdout.on("data", (d) => (so += d));
-  srv.stderr.on("data", (d) => (se += d));
-  const done = new Promise((r) => srv.on("exit", (c, sig) => { code = c ?? sig; r(); }));
+  let h = null;
   try {
-    const url = await until("the second server's URL", () => (so.match(/open (http\S+)/) || [])[1], 60000);
-    const base = url.split("?")[0], token = new URL(url).searchParams.get("token");
-    const status = async () => (await fetch(`${base}status?token=${token}`)).json();
-    browser = await chromium.launch({
-      executablePath: chromiumPath,
-      args: ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
-             "--disable-component-update", "--disable-sync"],
-    });
-    const page = await browser.newPage({ viewport: { width: 1280, height: 760 } });
-    await page.goto(url);
-    await page.waitForFunction(() => window.rbcx.frames >= 1, null, { timeout: 30000 });
+    h = await servePage([scene, "--set", "cell.mesh_level=3", "--out", dir], "the recording session");
+    const { page, status } = h;
     const box = await page.locator("#view").boundingBox();
     let s = await status();
     const click = async (name, fx = 0.5) => {
@@ -391,11 +375,7 @@ async function recordAndReplay() {
     await click("record");
     s = await until("the recording written", async () => { const t = await status(); return t.last_recording && t; });
     await page.screenshot({ path: path.join(outDir, "5_recorded.png") });
-    await browser.close();
-    browser = null;
-    srv.kill("SIGTERM");
-    await Promise.race([done, sleep(60000)]);
-    assert.equal(code, 0, "the recording server exits 0 on SIGTERM");
+    assert.equal(await h.stop(), 0, "the recording server exits 0 on SIGTERM");
     const rec = fs.readFileSync(s.last_recording, "utf8");
     assert.match(rec, /G = 0\.29999999999999999|G = 0\.3\b/, "the typed G is in the recording");
     assert.match(rec, /disable = \["area_constraint"\]/, "the switched effect is in the recording");
@@ -421,8 +401,8 @@ print(n, "rows equal in", len(rep["/timeseries"]) - 1, "series")
     console.log(`ok: recorded ${path.basename(s.last_recording)} (t* 0 to ${s.t_star.toFixed(3)}), replayed: ${cmp.stdout.trim()}`);
     await serveRecording(s.last_recording);
   } finally {
-    if (code === null) srv.kill("SIGKILL");
-    if (se && process.exitCode) console.error(se.slice(-2000));
+    if (h) h.kill();
+    if (h && process.exitCode) console.error(h.err.slice(-2000));
   }
 }
 

@@ -1,0 +1,23 @@
+#pragma once
+// What the live panel and the results viewer's panel share: the window down the right of the
+// frame (font, place, size), where each widget went, and the notice in the warning colour.
+#include <array>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace rbcx::ui {
+
+using WidgetRects = std::vector<std::pair<std::string, std::array<float, 4>>>;
+
+// Opens the panel window `title` at the right of a W x H frame, width_fraction of it wide (at
+// least 260 px); returns its rectangle (x0, y0, x1, y1). Close with end_panel_window().
+std::array<float, 4> begin_panel_window(const char* title, float width_fraction, int W, int H);
+void end_panel_window();
+// Records where the last widget went under `label`: for a slider or combo its frame (where a
+// click lands on the value), without the label beside it.
+void place(WidgetRects& rects, std::string label, bool frame_only = false);
+// Text in the warning colour, wrapped (nothing when empty).
+void notice_text(const std::string& text);
+
+}  // namespace rbcx::ui
