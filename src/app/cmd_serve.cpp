@@ -37,7 +37,6 @@ namespace fs = std::filesystem;
 using serve::InputEvent;
 using serve::LiveStatus;
 using serve::Server;
-using serve::ServerOptions;
 
 namespace {
 
@@ -366,14 +365,8 @@ int serve(const ServeArgs& args) {
       status.stages = latest.stages;
       status.measured_steps_per_second = latest.measured_steps_per_second;
       status.model_seconds_per_tstar = latest.model_seconds_per_tstar;
-      status.view = pv.view, status.colour = pv.colour;
-      status.azimuth_deg = look.orbit.azimuth_deg, status.elevation_deg = look.orbit.elevation_deg;
-      status.distance = look.orbit.distance;
-      status.width = args.width, status.height = args.height;
-      status.panel = last_actions.window, status.widgets = last_actions.widgets;
-      status.frames_rendered = rendered, status.frames_encoded = encoder.encoded();
-      status.last_frame_bytes = encoder.last_bytes();
-      status.render_ms = render_ms;
+      view_status(status, pv.view, pv.colour, look.orbit, args, last_actions.window, last_actions.widgets, rendered, encoder,
+                  render_ms);
       status.recording = recording, status.last_recording = last_recording;
     }
     // Only a picture that changed goes out.

@@ -163,13 +163,8 @@ int serve_results(const ServeArgs& args) {
       status.t_star = shown.t_star, status.paused = !pv.playing;
       status.G = pv.G, status.mesh_level = pv.mesh_level, status.regime = pv.regime, status.results = args.path;
       status.notice = pv.message, status.last_export = last_export;
-      status.view = pv.view, status.colour = pv.colour;
-      status.azimuth_deg = look.orbit.azimuth_deg, status.elevation_deg = look.orbit.elevation_deg;
-      status.distance = look.orbit.distance;
-      status.width = args.width, status.height = args.height;
-      status.panel = actions.window, status.widgets = actions.widgets;
-      status.frames_rendered = rendered, status.frames_encoded = encoder.encoded();
-      status.last_frame_bytes = encoder.last_bytes(), status.render_ms = render_ms;
+      view_status(status, pv.view, pv.colour, look.orbit, args, actions.window, actions.widgets, rendered, encoder,
+                  render_ms);
     }
     if (viewers > 0 && img.rgba != previous.rgba) {
       previous = img;

@@ -117,6 +117,17 @@ void take_input(const std::vector<serve::InputEvent>& events, float panel_left, 
   }
 }
 
+void view_status(serve::LiveStatus& s, const std::string& view, const std::string& colour, const view::Orbit& orbit,
+                 const ServeArgs& a, const std::array<float, 4>& window, const std::vector<std::pair<std::string, std::array<float, 4>>>& widgets, long rendered,
+                 const Encoder& encoder, double render_ms) {
+  s.view = view, s.colour = colour;
+  s.azimuth_deg = orbit.azimuth_deg, s.elevation_deg = orbit.elevation_deg, s.distance = orbit.distance;
+  s.width = a.width, s.height = a.height;
+  s.panel = window, s.widgets = widgets;
+  s.frames_rendered = rendered, s.frames_encoded = encoder.encoded();
+  s.last_frame_bytes = encoder.last_bytes(), s.render_ms = render_ms;
+}
+
 void write_whole(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".partial";
   {

@@ -2,6 +2,7 @@
 // What the two kinds of `rbcx serve` share (a live session: cmd_serve.cpp; a results file:
 // serve_results.cpp): the arguments, the server with its printed URL, the JPEG encoder thread,
 // and browser input turned into ImGui frames and camera moves.
+#include <array>
 #include <atomic>
 #include <condition_variable>
 #include <functional>
@@ -9,11 +10,13 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "render/image.hpp"
 #include "render/renderer.hpp"
 #include "serve/server.hpp"
+#include "serve/status.hpp"
 #include "view/camera.hpp"
 
 namespace rbcx::serve {
@@ -68,6 +71,12 @@ struct Pointer {
 };
 void take_input(const std::vector<serve::InputEvent>& events, float panel_left, view::Orbit& orbit, Pointer& p,
                 render::Renderer& r, int width, int height, const std::function<void()>& widgets);
+
+// The viewer's part of /status, the same for a live session and a saved run: view, colour map,
+// camera, frame size, the panel's widget map, and what was rendered, encoded and how long it took.
+void view_status(serve::LiveStatus& s, const std::string& view, const std::string& colour, const view::Orbit& orbit,
+                 const ServeArgs& a, const std::array<float, 4>& window, const std::vector<std::pair<std::string, std::array<float, 4>>>& widgets, long rendered,
+                 const Encoder& encoder, double render_ms);
 
 // Writes `text` to `path` whole: a temporary file renamed over it.
 void write_whole(const std::string& path, const std::string& text);

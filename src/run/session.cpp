@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <thread>
 
 #include "run/snapshot_of.hpp"
 #include "sim/cost.hpp"
