@@ -19,7 +19,8 @@ set(RBCX_TEST_LIBS rbcx_lattice)
 rbcx_test(test_lattice_fast fast
   lattice/test_params.cpp
   lattice/test_conservation.cpp
-  lattice/test_couette.cpp)
+  lattice/test_couette.cpp
+  lattice/test_sweep_reference.cpp)
 rbcx_test(test_lattice_validation validation
   lattice/test_poiseuille.cpp
   lattice/test_shear_wave.cpp

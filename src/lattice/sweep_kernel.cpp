@@ -12,9 +12,14 @@
 // Both fix-ups touch only the row being relaxed, so rows stay independent between threads.
 #include <omp.h>
 
+#include <utility>
+
 #include "lattice/collide.hpp"
 #include "lattice/d3q19.hpp"
 #include "lattice/sweep.hpp"
+#ifdef __AVX512F__
+#include "lattice/simd512.hpp"
+#endif
 
 #ifndef RBCX_SWEEP_NS
 #error "RBCX_SWEEP_NS must name the namespace of this build of the kernel"
@@ -58,6 +63,109 @@ void relax_row(int nx, const T* const* src, T* const* dst, const T* add_src, con
     for (int i = 0; i < Q; ++i) dst[i][x] = Wall ? h[i] + add_dst[i] : h[i];
   }
 }
+
+#ifdef __AVX512F__
+// The odd step of a plain row (away from the walls) with whole cache lines. Ten of the 19
+// populations come from the cell before or after along x; loaded as they lie, a vector load
+// of them straddles two cache lines, and on this machine those loads cost the odd step a
+// quarter of its speed (measured: the same sweep with x-aligned sources ran at the even
+// step's rate). Here every load is of one aligned line, and a lane shift (valign) makes the
+// values one cell on or back. Stores stay unaligned: that costs little (README, "The lattice
+// against its roofline").
+//
+// In place, this stays exact: a population's slot is read by one cell and written by the one
+// it streams to; the extra lanes an aligned line brings in belong to cells of this row (read
+// before the row writes them, or not used), and beyond x = nx they are the row's padding.
+//
+// Nor may a line be loaded again right after the row stored into part of it: a load that
+// overlaps an earlier, unaligned store only partly cannot be forwarded from the store and waits
+// until the store is written (measured: that cost the double sweep at 2 threads a fifth). So
+// the line a shifted population shares with the next vector is carried over in `carry`, as it
+// was loaded before the store.
+//
+// src_line[i]: where population i of cell x comes from, without its x shift (-c_ix, applied
+// here), aligned at x = 0.
+template <int I, class T>
+[[gnu::always_inline]] inline void start_carry(const T* p, simd::Vec<T>& carry) {
+  using V = simd::Vec<T>;
+  constexpr int s = -c[I][0];
+  if constexpr (s > 0) carry = V::load(p);
+  else if constexpr (s < 0) carry = V::load(p - V::lanes);
+}
+template <int I, class T>
+[[gnu::always_inline]] inline simd::Vec<T> load_shifted(const T* p, int x, simd::Vec<T>& carry) {
+  using V = simd::Vec<T>;
+  constexpr int s = -c[I][0];
+  if constexpr (s == 0) {
+    return V::load(p + x);
+  } else if constexpr (s > 0) {
+    const V ahead = V::load(p + x + V::lanes);
+    const V h = V::next(carry, ahead);
+    carry = ahead;
+    return h;
+  } else {
+    const V here = V::load(p + x);
+    const V h = V::prev(carry, here);
+    carry = here;
+    return h;
+  }
+}
+// The last, partial vector of a row: n < lanes cells, so a shift by +1 needs nothing from
+// the next line, and lanes at or beyond n are zero.
+template <int I, class T>
+[[gnu::always_inline]] inline simd::Vec<T> load_shifted_tail(const T* p, int x, typename simd::Vec<T>::mask m,
+                                                             const simd::Vec<T>& carry) {
+  using V = simd::Vec<T>;
+  constexpr int s = -c[I][0];
+  if constexpr (s == 0) return V::loadu(m, p + x);
+  else if constexpr (s > 0) return V::next(carry, V(T(0)));
+  else return V::prev(carry, V::load(p + x));
+}
+
+template <class T, Forcing Fm, bool HasForce, bool Keep, int... I>
+void relax_row_lines(int nx, const T* const* src_line, T* const* dst, const T* Fx, const T* Fy, const T* Fz,
+                     const Rates<T>& r, T* U, std::size_t pitch, std::integer_sequence<int, I...>) {
+  using V = simd::Vec<T>;
+  constexpr int L = V::lanes;
+  const Rates<V> rv{r.omega_plus, r.omega_minus, r.src_plus, r.src_minus, r.half_omega_plus, r.half_omega_minus};
+  V carry[Q];
+  (start_carry<I, T>(src_line[I], carry[I]), ...);
+  int x = 0;
+  for (; x + L <= nx; x += L) {
+    V h[Q] = {load_shifted<I, T>(src_line[I], x, carry[I])...};
+    V fx(T(0)), fy(T(0)), fz(T(0));
+    if constexpr (HasForce) {
+      fx = V::loadu(Fx + x);
+      fy = V::loadu(Fy + x);
+      fz = V::loadu(Fz + x);
+    }
+    const auto u = collide<V, Fm, HasForce>(h, fx, fy, fz, rv);
+    if constexpr (Keep) {
+      u.x.storeu(U + x);
+      u.y.storeu(U + pitch + x);
+      u.z.storeu(U + 2 * pitch + x);
+    }
+    (h[I].storeu(dst[I] + x), ...);
+  }
+  if (x < nx) {
+    const auto m = simd::first_lanes<T>(nx - x);
+    V h[Q] = {load_shifted_tail<I, T>(src_line[I], x, m, carry[I])...};
+    V fx(T(0)), fy(T(0)), fz(T(0));
+    if constexpr (HasForce) {
+      fx = V::loadu(m, Fx + x);
+      fy = V::loadu(m, Fy + x);
+      fz = V::loadu(m, Fz + x);
+    }
+    const auto u = collide<V, Fm, HasForce>(h, fx, fy, fz, rv);
+    if constexpr (Keep) {
+      u.x.storeu(m, U + x);
+      u.y.storeu(m, U + pitch + x);
+      u.z.storeu(m, U + 2 * pitch + x);
+    }
+    (h[I].storeu(m, dst[I] + x), ...);
+  }
+}
+#endif
 
 template <class T, bool Odd, Forcing Fm, bool HasForce>
 void sweep_impl(const SweepArgs<T>& a) {
@@ -152,6 +260,23 @@ void sweep_impl(const SweepArgs<T>& a) {
     // velocity its collisions used.
     const int slot = a.row_slot ? a.row_slot[row] : 0;
     T* U = a.row_slot && a.velocity && slot >= 0 ? a.velocity + 3 * pitch * static_cast<std::size_t>(slot) : nullptr;
+#ifdef __AVX512F__
+    if constexpr (Odd) {
+      if (plain) {
+        const T* line[Q];
+#pragma GCC unroll 19
+        for (int i = 0; i < Q; ++i) line[i] = src[i] + c[i][0];
+        constexpr auto dirs = std::make_integer_sequence<int, Q>{};
+        if (HasForce && slot < 0)
+          relax_row_lines<T, Fm, false, false>(nx, line, dst, nullptr, nullptr, nullptr, a.rates, nullptr, 0, dirs);
+        else if (U)
+          relax_row_lines<T, Fm, HasForce, true>(nx, line, dst, Fx, Fy, Fz, a.rates, U, pitch, dirs);
+        else
+          relax_row_lines<T, Fm, HasForce, false>(nx, line, dst, Fx, Fy, Fz, a.rates, nullptr, 0, dirs);
+        continue;
+      }
+    }
+#endif
     if (HasForce && slot < 0) {
       if (wall_row)
         relax_row<T, Fm, false, true>(nx, src, dst, add_src, add_dst, nullptr, nullptr, nullptr, a.rates);
