@@ -1,6 +1,7 @@
 // Google Benchmark view of the lattice step: MLUPS and the fraction of the roofline (an in-place
-// update of 19 streams of the lattice's stride and precision, stream.hpp, measured in this same
-// run) that 19 loads + 19 stores per cell reach.
+// update of 19 streams of the lattice's stride and precision with the force field's 3 read
+// beside them, stream.hpp, measured in this same run) that 19 loads + 19 stores + 3 force loads
+// per cell reach.
 #include <benchmark/benchmark.h>
 
 #include <map>
@@ -19,7 +20,7 @@ double in_place(int threads, const rbcx::lattice::Lattice<T>& lat, int n) {
   auto it = cache.find(key);
   if (it == cache.end())
     it = cache.emplace(key, rbcx::perf::in_place_streams<T>(threads, lat.state_size() / rbcx::lattice::d3q19::Q,
-                                                            lat.row_pitch(), static_cast<std::size_t>(n) * n)
+                                                            lat.row_pitch(), static_cast<std::size_t>(n) * n, 3)
                                 .bytes_per_second)
              .first;
   return it->second;
@@ -46,7 +47,7 @@ void BM_LatticeStep(benchmark::State& state) {
   const double updates = 2.0 * static_cast<double>(lat.cells()) * state.iterations();
   state.counters["MLUPS"] = benchmark::Counter(updates * 1e-6, benchmark::Counter::kIsRate);
   state.counters["roofline_fraction"] =
-      benchmark::Counter(updates * 2.0 * d3q19::Q * sizeof(T) / roofline, benchmark::Counter::kIsRate);
+      benchmark::Counter(updates * (2.0 * d3q19::Q + 3) * sizeof(T) / roofline, benchmark::Counter::kIsRate);
 }
 
 BENCHMARK_TEMPLATE(BM_LatticeStep, double)->ArgsProduct({{64, 128}, {1, 2}})->UseRealTime()->Unit(benchmark::kMillisecond);

@@ -1,5 +1,6 @@
 // `rbcx bench lattice`: the D3Q19 step against the memory roofline (an in-place update of 19
-// streams, the sweep's own pattern), with the STREAM triad beside it.
+// streams with the force field's 3 read beside them, the sweep's own pattern), with the STREAM
+// triad beside it.
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -18,10 +19,12 @@ const char* lattice_usage =
     "                          [--seconds S] [--no-force] [--json]\n"
     "Measures the D3Q19 step (TRT, Guo force field, moving walls) in million lattice updates\n"
     "per second (MLUPS) and as a fraction of the roofline: an in-place update of 19 streams of\n"
-    "the lattice's layout and precision (one loop per row, all 19 in its body), measured right\n"
-    "before it, both counted as 19\n"
-    "loads + 19 stores per cell (304 B double, 152 B float). The STREAM triad is shown beside\n"
-    "it, counted as 24 B (STREAM) and 32 B (with write-allocate) per element.\n";
+    "the lattice's layout and precision (one loop per row, all 19 in its body) with the force\n"
+    "field's 3 streams read beside them, measured right before it; both counted as 19 loads +\n"
+    "19 stores + 3 force loads per cell (328 B double, 164 B float; 304 and 152 with\n"
+    "--no-force, where the reference has no read streams either); the reference's best of\n"
+    "no software prefetch and prefetch 4 and 8 lines ahead. The STREAM triad is shown\n"
+    "beside it, counted as 24 B (STREAM) and 32 B (with write-allocate) per element.\n";
 
 }  // namespace
 
@@ -90,13 +93,13 @@ int bench_lattice_cmd(int argc, char** argv) {
           "\"seconds\": %.6f, \"mlups\": %.3f, \"bytes_per_update\": %.0f, \"roofline_bytes\": %.0f, "
           "\"bandwidth_gbs\": %.4f, \"stream_triad_gbs\": %.4f, \"roofline_fraction\": %.4f, "
           "\"mlups_mean\": %.3f, \"roofline_fraction_mean\": %.4f, \"roofline_reference\": \"in_place\", "
-          "\"in_place_gbs\": %.4f, \"in_place_streams\": %d, \"in_place_elements\": %zu, \"in_place_row\": %zu, "
+          "\"in_place_gbs\": %.4f, \"in_place_streams\": %d, \"in_place_read_streams\": %d, \"in_place_prefetch_lines\": %d, \"in_place_elements\": %zu, \"in_place_row\": %zu, "
           "\"in_place_rows\": %zu, "
           "\"in_place_element_bytes\": %zu, \"stream_triad_write_allocate_gbs\": %.4f, \"triad_fraction\": %.4f}%s\n",
           r.config.size, r.config.threads, r.config.precision.c_str(), r.config.force_field ? "true" : "false",
           r.steps, r.seconds, r.mlups, r.bytes_per_update, r.roofline_bytes, r.bandwidth * 1e-9,
           r.stream_bandwidth * 1e-9, r.roofline_fraction, r.mlups_mean, r.roofline_fraction_mean,
-          r.in_place.bytes_per_second * 1e-9, r.in_place.streams, r.in_place.elements, r.in_place.row,
+          r.in_place.bytes_per_second * 1e-9, r.in_place.streams, r.in_place.read_streams, r.in_place.prefetch_lines, r.in_place.elements, r.in_place.row,
           r.in_place.rows, r.in_place.element_bytes,
           r.stream_write_allocate_bandwidth * 1e-9, r.triad_fraction, k + 1 < results.size() ? "," : "");
     }

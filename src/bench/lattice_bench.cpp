@@ -22,9 +22,11 @@ LatticeBenchResult run(const LatticeBenchConfig& cfg, const StreamResult& triad)
   lat.init_shear();
   if (cfg.force_field) lat.set_uniform_force(1e-6, 0.0, 0.0);
   lat.run(2);  // warm-up: page faults and both parities once
-  // The roofline with the kernel's pattern: the 19 arrays of the lattice's own layout and type.
+  // The roofline with the kernel's pattern: the 19 arrays of the lattice's own layout and type,
+  // and the force field's 3 read beside them when it is on.
+  const int force_arrays = cfg.force_field ? 3 : 0;
   const InPlaceResult ref = in_place_streams<T>(cfg.threads, lat.state_size() / lattice::d3q19::Q, lat.row_pitch(),
-                                                static_cast<std::size_t>(cfg.size) * cfg.size);
+                                                static_cast<std::size_t>(cfg.size) * cfg.size, force_arrays);
 
   using clock = std::chrono::steady_clock;
   long steps = 0;
@@ -50,7 +52,8 @@ LatticeBenchResult run(const LatticeBenchConfig& cfg, const StreamResult& triad)
   r.mlups = cells * 2.0 / best_pair * 1e-6;
   r.mlups_mean = cells * static_cast<double>(steps) / elapsed * 1e-6;
   r.bytes_per_update = static_cast<double>(lat.bytes_per_update());
-  r.roofline_bytes = 2.0 * lattice::d3q19::Q * sizeof(T);
+  // Counted as the reference counts its own traffic: 19 loads + 19 stores (+ 3 force loads).
+  r.roofline_bytes = (2.0 * lattice::d3q19::Q + force_arrays) * sizeof(T);
   r.bandwidth = r.mlups * 1e6 * r.roofline_bytes;
   r.in_place = ref;
   r.roofline_fraction = r.bandwidth / ref.bytes_per_second;

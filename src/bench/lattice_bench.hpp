@@ -22,10 +22,12 @@ struct LatticeBenchResult {
   double mlups = 0.0;              // million lattice-cell updates per second, best step pair
   double mlups_mean = 0.0;         // the same over the whole measured time
   double bytes_per_update = 0.0;   // what this kernel moves per cell (populations + force)
-  double roofline_bytes = 0.0;     // the least any D3Q19 update needs: 19 loads + 19 stores
+  double roofline_bytes = 0.0;     // the traffic counted: 19 loads + 19 stores, + 3 force loads
+                                   // with the force field (= the reference's count per element)
   double bandwidth = 0.0;          // mlups * roofline_bytes, bytes/s
   // The roofline: an in-place update of 19 streams of this lattice's precision and stride with
-  // this thread count (stream.hpp), measured in this run right before the kernel, best trial.
+  // this thread count, and 3 read streams beside them with the force field (stream.hpp),
+  // measured in this run right before the kernel, best trial.
   InPlaceResult in_place;
   double roofline_fraction = 0.0;  // bandwidth / in_place.bytes_per_second (best against best)
   double roofline_fraction_mean = 0.0;  // from mlups_mean, against the same reference

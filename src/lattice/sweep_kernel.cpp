@@ -21,6 +21,7 @@
 #include "lattice/simd512.hpp"
 #endif
 
+
 #ifndef RBCX_SWEEP_NS
 #error "RBCX_SWEEP_NS must name the namespace of this build of the kernel"
 #endif
@@ -65,13 +66,14 @@ void relax_row(int nx, const T* const* src, T* const* dst, const T* add_src, con
 }
 
 #ifdef __AVX512F__
-// The odd step of a plain row (away from the walls) with whole cache lines. Ten of the 19
-// populations come from the cell before or after along x; loaded as they lie, a vector load
-// of them straddles two cache lines, and on this machine those loads cost the odd step a
-// quarter of its speed (measured: the same sweep with x-aligned sources ran at the even
-// step's rate). Here every load is of one aligned line, and a lane shift (valign) makes the
-// values one cell on or back. Stores stay unaligned: that costs little (README, "The lattice
-// against its roofline").
+// Rows in whole cache lines, with explicit 512-bit vectors (simd512.hpp) through the same
+// collide(): every row of the even step, and the odd step's rows away from the walls (the
+// rest, 2 rows in ny, take relax_row above). In the odd step ten of the 19 populations come
+// from the cell before or after along x; loaded as they lie, a vector load of them straddles
+// two cache lines, and on this machine those loads cost the odd step a quarter of its speed
+// (measured: the same sweep with x-aligned sources ran at the even step's rate; unaligned
+// stores cost little). Here every load is of one aligned line, and a lane shift (valign) makes
+// the values one cell on or back (Shift; the even step has none).
 //
 // In place, this stays exact: a population's slot is read by one cell and written by the one
 // it streams to; the extra lanes an aligned line brings in belong to cells of this row (read
@@ -85,17 +87,17 @@ void relax_row(int nx, const T* const* src, T* const* dst, const T* add_src, con
 //
 // src_line[i]: where population i of cell x comes from, without its x shift (-c_ix, applied
 // here), aligned at x = 0.
-template <int I, class T>
+template <int I, bool Shift, class T>
 [[gnu::always_inline]] inline void start_carry(const T* p, simd::Vec<T>& carry) {
   using V = simd::Vec<T>;
-  constexpr int s = -c[I][0];
+  constexpr int s = Shift ? -c[I][0] : 0;
   if constexpr (s > 0) carry = V::load(p);
   else if constexpr (s < 0) carry = V::load(p - V::lanes);
 }
-template <int I, class T>
+template <int I, bool Shift, class T>
 [[gnu::always_inline]] inline simd::Vec<T> load_shifted(const T* p, int x, simd::Vec<T>& carry) {
   using V = simd::Vec<T>;
-  constexpr int s = -c[I][0];
+  constexpr int s = Shift ? -c[I][0] : 0;
   if constexpr (s == 0) {
     return V::load(p + x);
   } else if constexpr (s > 0) {
@@ -112,27 +114,40 @@ template <int I, class T>
 }
 // The last, partial vector of a row: n < lanes cells, so a shift by +1 needs nothing from
 // the next line, and lanes at or beyond n are zero.
-template <int I, class T>
+template <int I, bool Shift, class T>
 [[gnu::always_inline]] inline simd::Vec<T> load_shifted_tail(const T* p, int x, typename simd::Vec<T>::mask m,
                                                              const simd::Vec<T>& carry) {
   using V = simd::Vec<T>;
-  constexpr int s = -c[I][0];
+  constexpr int s = Shift ? -c[I][0] : 0;
   if constexpr (s == 0) return V::loadu(m, p + x);
   else if constexpr (s > 0) return V::next(carry, V(T(0)));
   else return V::prev(carry, V::load(p + x));
 }
 
-template <class T, Forcing Fm, bool HasForce, bool Keep, int... I>
+// Measured at 128^3, 2 threads, best of three (MLUPS, forced double / float): none 197 / 353,
+// 8 lines 215 / 408, 12 lines 216 / 405, 16 lines 213 / 385.
+constexpr int prefetch_lines = 8;
+
+template <class T, bool Shift, Forcing Fm, bool HasForce, bool Keep, int... I>
 void relax_row_lines(int nx, const T* const* src_line, T* const* dst, const T* Fx, const T* Fy, const T* Fz,
                      const Rates<T>& r, T* U, std::size_t pitch, std::integer_sequence<int, I...>) {
   using V = simd::Vec<T>;
   constexpr int L = V::lanes;
   const Rates<V> rv{r.omega_plus, r.omega_minus, r.src_plus, r.src_minus, r.half_omega_plus, r.half_omega_minus};
   V carry[Q];
-  (start_carry<I, T>(src_line[I], carry[I]), ...);
+  (start_carry<I, Shift, T>(src_line[I], carry[I]), ...);
   int x = 0;
   for (; x + L <= nx; x += L) {
-    V h[Q] = {load_shifted<I, T>(src_line[I], x, carry[I])...};
+    // Software prefetch, prefetch_lines ahead in every stream: the collision's few hundred
+    // instructions per vector fill the core's window, so its loads would otherwise start late.
+    // (Past the row's end it fetches the start of the next row, this thread's next.)
+    (_mm_prefetch(reinterpret_cast<const char*>(src_line[I] + x + prefetch_lines * L), _MM_HINT_T0), ...);
+    if constexpr (HasForce) {
+      _mm_prefetch(reinterpret_cast<const char*>(Fx + x + prefetch_lines * L), _MM_HINT_T0);
+      _mm_prefetch(reinterpret_cast<const char*>(Fy + x + prefetch_lines * L), _MM_HINT_T0);
+      _mm_prefetch(reinterpret_cast<const char*>(Fz + x + prefetch_lines * L), _MM_HINT_T0);
+    }
+    V h[Q] = {load_shifted<I, Shift, T>(src_line[I], x, carry[I])...};
     V fx(T(0)), fy(T(0)), fz(T(0));
     if constexpr (HasForce) {
       fx = V::loadu(Fx + x);
@@ -149,7 +164,7 @@ void relax_row_lines(int nx, const T* const* src_line, T* const* dst, const T* F
   }
   if (x < nx) {
     const auto m = simd::first_lanes<T>(nx - x);
-    V h[Q] = {load_shifted_tail<I, T>(src_line[I], x, m, carry[I])...};
+    V h[Q] = {load_shifted_tail<I, Shift, T>(src_line[I], x, m, carry[I])...};
     V fx(T(0)), fy(T(0)), fz(T(0));
     if constexpr (HasForce) {
       fx = V::loadu(m, Fx + x);
@@ -261,21 +276,18 @@ void sweep_impl(const SweepArgs<T>& a) {
     const int slot = a.row_slot ? a.row_slot[row] : 0;
     T* U = a.row_slot && a.velocity && slot >= 0 ? a.velocity + 3 * pitch * static_cast<std::size_t>(slot) : nullptr;
 #ifdef __AVX512F__
-    if constexpr (Odd) {
-      if (plain) {
-        const T* line[Q];
+    if (!wall_row) {
+      const T* line[Q];
 #pragma GCC unroll 19
-        for (int i = 0; i < Q; ++i) line[i] = src[i] + c[i][0];
-        constexpr auto dirs = std::make_integer_sequence<int, Q>{};
-        if (HasForce && slot < 0)
-          relax_row_lines<T, Fm, false, false>(nx, line, dst, nullptr, nullptr, nullptr, a.rates, nullptr, 0, dirs);
-        else if (U)
-          relax_row_lines<T, Fm, HasForce, true>(nx, line, dst, Fx, Fy, Fz, a.rates, U, pitch, dirs);
-        else
-          relax_row_lines<T, Fm, HasForce, false>(nx, line, dst, Fx, Fy, Fz, a.rates, nullptr, 0, dirs);
-        continue;
-      }
-    }
+      for (int i = 0; i < Q; ++i) line[i] = Odd ? src[i] + c[i][0] : src[i];
+      constexpr auto dirs = std::make_integer_sequence<int, Q>{};
+      if (HasForce && slot < 0)
+        relax_row_lines<T, Odd, Fm, false, false>(nx, line, dst, nullptr, nullptr, nullptr, a.rates, nullptr, 0, dirs);
+      else if (U)
+        relax_row_lines<T, Odd, Fm, HasForce, true>(nx, line, dst, Fx, Fy, Fz, a.rates, U, pitch, dirs);
+      else
+        relax_row_lines<T, Odd, Fm, HasForce, false>(nx, line, dst, Fx, Fy, Fz, a.rates, nullptr, 0, dirs);
+    } else
 #endif
     if (HasForce && slot < 0) {
       if (wall_row)

@@ -154,11 +154,13 @@ TEST(Cli, BenchStepSceneReportsEveryStageByName) {
 // `rbcx bench lattice --json` is read by scripts: the fields the issues name, and the best step
 // pair can never be slower than the mean over the run. Each row's roofline fraction is its own
 // bandwidth over an in-place reference with the row's access pattern (19 streams of the
-// lattice's stride, in the row's precision), never over a bandwidth of another pattern.
+// lattice's stride, in the row's precision, and the force field's 3 read beside them when the
+// row has one), never over a bandwidth of another pattern, and both sides count the same bytes.
 TEST(Cli, BenchLatticeJsonCarriesTheNamedFields) {
-  for (const char* precision : {"float", "double"}) {
+  for (const char* precision : {"float", "double"})
+  for (bool force : {true, false}) {
     const Result r = rbcx(std::string("bench lattice --sizes 16 --threads 1 --precision ") + precision +
-                          " --seconds 0.05 --json");
+                          " --seconds 0.05 --json" + (force ? "" : " --no-force"));
     ASSERT_EQ(r.code, 0) << r.out;
     for (const char* k : {"\"size\": 16", "\"threads\": 1", "\"mlups\": ", "\"roofline_fraction\": ",
                           "\"mlups_mean\": ", "\"roofline_fraction_mean\": ", "\"stream_triad_gbs\": ",
@@ -175,7 +177,12 @@ TEST(Cli, BenchLatticeJsonCarriesTheNamedFields) {
     EXPECT_GE(best, mean);
     // The reference's pattern is the row's: its element size is the precision's, its arrays the
     // lattice's (16^3 with a ghost cell at each end of every x-row, padded to cache lines).
-    EXPECT_EQ(number("in_place_element_bytes"), std::string(precision) == "float" ? 4.0 : 8.0);
+    const double element = std::string(precision) == "float" ? 4.0 : 8.0;
+    EXPECT_EQ(number("in_place_element_bytes"), element);
+    EXPECT_THAT(r.out, HasSubstr(force ? "\"force_field\": true" : "\"force_field\": false"));
+    EXPECT_EQ(number("in_place_read_streams"), force ? 3.0 : 0.0);
+    EXPECT_EQ(number("roofline_bytes"), (2 * 19 + (force ? 3 : 0)) * element);
+    EXPECT_EQ(number("roofline_bytes"), number("bytes_per_update"));
     EXPECT_GE(number("in_place_row"), 18.0);
     EXPECT_EQ(number("in_place_rows"), 16.0 * 16);
     EXPECT_GE(number("in_place_elements"), number("in_place_row") * number("in_place_rows"));
