@@ -64,39 +64,64 @@ template <int I, int Axis, class T>
   else if constexpr (a < 0) acc -= v;
 }
 
-// Per-cell factors of one weight class (w = 1/18 or 1/36), hoisted out of the pair loop so a
-// pair costs about 20 flops:
-//   omega+ (heq+ - h+) = ev_const + ev_slope t - (omega+/2)(h_i + h_j),  t = 9/2 (c.u)^2 - 3/2 u.u
-//   omega- (heq- - h-) = od_slope (c.u)     - (omega-/2)(h_i - h_j)
-//   Guo even source    = src9 (c.u)(c.F) - src_uF,   odd source = src3 (c.F)
+// Per-cell factors of one weight class (w = 1/18 or 1/36), hoisted out of the pair loop. With
+// the Guo source folded into the equilibrium's terms, a pair (i, j = opposite i) needs
+//   omega+ (heq+ - h+) + S+ = k0 + (c_i.u)(c_i.a) - (omega+/2)(h_i + h_j)
+//   omega- (heq- - h-) + S- = c_i.v              - (omega-/2)(h_i - h_j)
+// where, from heq+ = W [drho + rho (9/2 (c.u)^2 - 3/2 u.u)], heq- = 3 W rho c.u and the Guo
+// terms S+ = src+ W [9 (c.u)(c.F) - 3 u.F], S- = src- 3 W c.F (this file's header):
+//   k0 = omega+ W (drho - rho 3/2 u.u) - src+ 3 W u.F,  a = 9/2 omega+ W rho u + 9 src+ W F,
+//   v = 3 omega- W rho u + 3 src- W F.
+// A dot product with a lattice vector is additions only, so a pair costs about 12 flops with
+// or without force.
+// Without force a = ea u and v = ov u, and the pair uses the two slopes instead.
 template <class T>
 struct ClassFactors {
-  T ev_const, ev_slope, od_slope, src9, src_uF, src3;
+  T k0, ea, ov, ax, ay, az, vx, vy, vz;
 };
 
-template <class T>
-[[gnu::always_inline]] inline ClassFactors<T> class_factors(double wc, T drho, T rho, T uF, const Rates<T>& r) {
+template <class T, bool HasForce>
+[[gnu::always_inline]] inline ClassFactors<T> class_factors(double wc, T drho, T rho, T ux, T uy, T uz, T usq,
+                                                            T fx, T fy, T fz, T uF, const Rates<T>& r) {
   const T W = T(wc);
-  return {r.omega_plus * W * drho, r.omega_plus * W * rho, r.omega_minus * T(3) * W * rho,
-          r.src_plus * T(9) * W,   r.src_plus * T(3) * W * uF, r.src_minus * T(3) * W};
+  const T ea = r.omega_plus * T(4.5 * wc) * rho;  // slope of (c.u)^2
+  const T ov = r.omega_minus * T(3 * wc) * rho;
+  ClassFactors<T> k{r.omega_plus * W * (drho - rho * usq), ea, ov, T(0), T(0), T(0), T(0), T(0), T(0)};
+  if constexpr (HasForce) {
+    const T sa = r.src_plus * T(9 * wc), sv = r.src_minus * T(3 * wc);
+    k.k0 = k.k0 - r.src_plus * T(3 * wc) * uF;
+    k.ax = ea * ux + sa * fx;
+    k.ay = ea * uy + sa * fy;
+    k.az = ea * uz + sa * fz;
+    k.vx = ov * ux + sv * fx;
+    k.vy = ov * uy + sv * fy;
+    k.vz = ov * uz + sv * fz;
+  }
+  return k;
 }
 
 // Relaxation of the pair (I, I+1) = (2K+1, 2K+2).
-template <int K, class T, Forcing Fm, bool HasForce>
-[[gnu::always_inline]] inline void relax_pair(T* h, T ux, T uy, T uz, T usq, T fx, T fy, T fz,
-                                              const ClassFactors<T>& k, const Rates<T>& r) {
+template <int K, bool HasForce, class T>
+[[gnu::always_inline]] inline void relax_pair(T* h, T ux, T uy, T uz, const ClassFactors<T>& k, const Rates<T>& r) {
   constexpr int i = 2 * K + 1, j = i + 1;
   const T cu = cdot<i>(ux, uy, uz);
-  const T t = T(4.5) * cu * cu - usq;
-  T dp = k.ev_const + k.ev_slope * t - r.half_omega_plus * (h[i] + h[j]);
-  T dm = k.od_slope * cu - r.half_omega_minus * (h[i] - h[j]);
+  T dp, dm;
   if constexpr (HasForce) {
-    const T cF = cdot<i>(fx, fy, fz);
-    if constexpr (Fm == Forcing::guo) dp += k.src9 * cu * cF - k.src_uF;
-    dm += k.src3 * cF;
+    dp = k.k0 + cu * cdot<i>(k.ax, k.ay, k.az) - r.half_omega_plus * (h[i] + h[j]);
+    dm = cdot<i>(k.vx, k.vy, k.vz) - r.half_omega_minus * (h[i] - h[j]);
+  } else {
+    dp = k.k0 + k.ea * cu * cu - r.half_omega_plus * (h[i] + h[j]);
+    dm = k.ov * cu - r.half_omega_minus * (h[i] - h[j]);
   }
-  h[i] += dp + dm;
-  h[j] += dp - dm;
+  h[i] = h[i] + (dp + dm);
+  h[j] = h[j] + (dp - dm);
+}
+
+// Pairs 0-2 are the axis directions (w = 1/18), pairs 3-8 the diagonals (w = 1/36).
+template <bool Axis, int K, bool HasForce, class T>
+[[gnu::always_inline]] inline void relax_pair_of_class(T* h, T ux, T uy, T uz, const ClassFactors<T>& k,
+                                                       const Rates<T>& r) {
+  if constexpr ((K < 3) == Axis) relax_pair<K, HasForce, T>(h, ux, uy, uz, k, r);
 }
 
 // The velocity a collision used: the Guo velocity (sum c h + F/2) / rho, or sum c h / rho (Luo);
@@ -141,10 +166,11 @@ template <class T, Forcing Fm, bool HasForce, int... K>
     if constexpr (HasForce && Fm == Forcing::guo) d -= r.src_plus * T(3.0 * d3q19::w[0]) * uF;
     h[0] += d;
   }
-  const ClassFactors<T> axis = class_factors<T>(d3q19::w[1], drho, rho, uF, r);
-  const ClassFactors<T> diag = class_factors<T>(d3q19::w[7], drho, rho, uF, r);
-  // Pairs 0-2 are the axis directions (w = 1/18), pairs 3-8 the diagonals (w = 1/36).
-  (relax_pair<K, T, Fm, HasForce>(h, ux, uy, uz, usq, fx, fy, fz, K < 3 ? axis : diag, r), ...);
+  // One class's factors at a time: fewer vectors live at once.
+  const ClassFactors<T> axis = class_factors<T, HasForce>(d3q19::w[1], drho, rho, ux, uy, uz, usq, fx, fy, fz, uF, r);
+  (relax_pair_of_class<true, K, HasForce, T>(h, ux, uy, uz, axis, r), ...);
+  const ClassFactors<T> diag = class_factors<T, HasForce>(d3q19::w[7], drho, rho, ux, uy, uz, usq, fx, fy, fz, uF, r);
+  (relax_pair_of_class<false, K, HasForce, T>(h, ux, uy, uz, diag, r), ...);
   return {ux, uy, uz};
 }
 }  // namespace detail
