@@ -128,9 +128,13 @@ template <int I, bool Shift, class T>
 // 8 lines 215 / 408, 12 lines 216 / 405, 16 lines 213 / 385.
 constexpr int prefetch_lines = 8;
 
+// In both steps population i is written where population opposite(i) was read from (the AA
+// pattern's in-place property), so the 19 line pointers serve loads and stores alike: half the
+// pointers for the loop to keep.
 template <class T, bool Shift, Forcing Fm, bool HasForce, bool Keep, int... I>
-void relax_row_lines(int nx, const T* const* src_line, T* const* dst, const T* Fx, const T* Fy, const T* Fz,
-                     const Rates<T>& r, T* U, std::size_t pitch, std::integer_sequence<int, I...>) {
+void relax_row_lines(int nx, T* const* line, const T* Fx, const T* Fy, const T* Fz, const Rates<T>& r, T* U,
+                     std::size_t pitch, std::integer_sequence<int, I...>) {
+  const T* const* src_line = line;
   using V = simd::Vec<T>;
   constexpr int L = V::lanes;
   const Rates<V> rv{r.omega_plus, r.omega_minus, r.src_plus, r.src_minus, r.half_omega_plus, r.half_omega_minus};
@@ -160,7 +164,7 @@ void relax_row_lines(int nx, const T* const* src_line, T* const* dst, const T* F
       u.y.storeu(U + pitch + x);
       u.z.storeu(U + 2 * pitch + x);
     }
-    (h[I].storeu(dst[I] + x), ...);
+    (h[I].storeu(line[opposite(I)] + x + (Shift ? c[I][0] : 0)), ...);
   }
   if (x < nx) {
     const auto m = simd::first_lanes<T>(nx - x);
@@ -177,7 +181,7 @@ void relax_row_lines(int nx, const T* const* src_line, T* const* dst, const T* F
       u.y.storeu(m, U + pitch + x);
       u.z.storeu(m, U + 2 * pitch + x);
     }
-    (h[I].storeu(m, dst[I] + x), ...);
+    (h[I].storeu(m, line[opposite(I)] + x + (Shift ? c[I][0] : 0)), ...);
   }
 }
 #endif
@@ -277,16 +281,17 @@ void sweep_impl(const SweepArgs<T>& a) {
     T* U = a.row_slot && a.velocity && slot >= 0 ? a.velocity + 3 * pitch * static_cast<std::size_t>(slot) : nullptr;
 #ifdef __AVX512F__
     if (!wall_row) {
-      const T* line[Q];
+      // The line of population i's source, without its x shift: aligned at x = 0.
+      T* line[Q];
 #pragma GCC unroll 19
-      for (int i = 0; i < Q; ++i) line[i] = Odd ? src[i] + c[i][0] : src[i];
+      for (int i = 0; i < Q; ++i) line[i] = dst[opposite(i)] - (Odd ? c[opposite(i)][0] : 0);
       constexpr auto dirs = std::make_integer_sequence<int, Q>{};
       if (HasForce && slot < 0)
-        relax_row_lines<T, Odd, Fm, false, false>(nx, line, dst, nullptr, nullptr, nullptr, a.rates, nullptr, 0, dirs);
+        relax_row_lines<T, Odd, Fm, false, false>(nx, line, nullptr, nullptr, nullptr, a.rates, nullptr, 0, dirs);
       else if (U)
-        relax_row_lines<T, Odd, Fm, HasForce, true>(nx, line, dst, Fx, Fy, Fz, a.rates, U, pitch, dirs);
+        relax_row_lines<T, Odd, Fm, HasForce, true>(nx, line, Fx, Fy, Fz, a.rates, U, pitch, dirs);
       else
-        relax_row_lines<T, Odd, Fm, HasForce, false>(nx, line, dst, Fx, Fy, Fz, a.rates, nullptr, 0, dirs);
+        relax_row_lines<T, Odd, Fm, HasForce, false>(nx, line, Fx, Fy, Fz, a.rates, nullptr, 0, dirs);
     } else
 #endif
     if (HasForce && slot < 0) {
