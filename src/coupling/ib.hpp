@@ -21,6 +21,16 @@ using membrane::Points;
 struct Stencil3 {
   Stencil1D s[3];
 };
+// A node's stencil with its force, as spreading reads them plane by plane.
+struct SpreadNode {
+  Stencil3 s;
+  double f[3];
+  int node;  // its column in X and F
+};
+// A block of cells, unwrapped and inclusive; empty while hi < lo.
+struct Block {
+  int lo[3] = {0, 0, 0}, hi[3] = {-1, -1, -1};
+};
 
 template <class T>
 class Spreader {
@@ -28,14 +38,17 @@ class Spreader {
   explicit Spreader(Kernel k) : kernel_(k) {}
   void spread(const Points& X, const Points& F, lattice::Lattice<T>& lat);
   Kernel kernel() const { return kernel_; }
-  // The nodes' stencils of the last spread (interpolate_kept reuses them).
+  // The nodes' stencils of the last spread, in node order, and packed in plane order
+  // (interpolate_kept reuses them).
   const std::vector<Stencil3>& stencils() const { return st_; }
+  const std::vector<SpreadNode>& packed() const { return packed_; }
 
  private:
   Kernel kernel_;
-  int lo_[3] = {0, 0, 0}, hi_[3] = {-1, -1, -1};  // last block written (unwrapped, inclusive)
-  std::vector<Stencil3> st_;                      // per node, kept between calls (no realloc)
-  std::vector<int> plane_start_, by_plane_;       // nodes sorted by their first z-plane
+  Block block_;                          // the block the last call wrote
+  std::vector<Stencil3> st_;             // per node, kept between calls (no realloc)
+  std::vector<SpreadNode> packed_;       // nodes sorted by their first z-plane, with forces
+  std::vector<int> plane_start_, fill_;  // where each plane's bucket starts in packed_
 };
 
 // Interpolates the lattice velocity (the Guo velocity, including the half-force shift of the

@@ -155,13 +155,6 @@ void Lattice<T>::set_force_rows(int y0, int y1, int z0, int z1) {
 }
 
 template <class T>
-const T* Lattice<T>::kept_velocity_row(int y, int z) const {
-  if (!velocity_kept_ || y < 0 || y >= p_.ny || z < 0 || z >= p_.nz) return nullptr;
-  const int s = row_slot_[static_cast<std::size_t>(y) + static_cast<std::size_t>(p_.ny) * z];
-  return s < 0 ? nullptr : velocity_.data() + 3 * pitch_ * static_cast<std::size_t>(s);
-}
-
-template <class T>
 void Lattice<T>::shifted_populations(int x, int y, int z, double h[Q]) const {
   const std::size_t idx = index(x, y, z);
   if (steps_ % 2 == 0) {

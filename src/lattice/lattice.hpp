@@ -79,7 +79,11 @@ class Lattice {
   // three rows of values from x = 0, u_x, then u_y at + row_pitch(), then u_z; null for other
   // rows, or when no step has run since set_force_rows. The immersed boundary interpolates it
   // instead of reading 19 populations per cell again.
-  const T* kept_velocity_row(int y, int z) const;
+  const T* kept_velocity_row(int y, int z) const {  // inline: the interpolation asks per row
+    if (!velocity_kept_ || y < 0 || y >= p_.ny || z < 0 || z >= p_.nz) return nullptr;
+    const int s = row_slot_[static_cast<std::size_t>(y) + static_cast<std::size_t>(p_.ny) * z];
+    return s < 0 ? nullptr : velocity_.data() + 3 * pitch_ * static_cast<std::size_t>(s);
+  }
   std::size_t row_pitch() const { return pitch_; }
 
   void step();
