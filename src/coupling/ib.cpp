@@ -20,6 +20,31 @@ inline Stencil3 stencil3(Kernel k, const Points& X, Eigen::Index i) {
 
 using v4d = double __attribute__((vector_size(32)));
 
+// The 4-point stencils of one node on all three axes at once: delta.hpp's closed form with the
+// three floors and square roots as one vector each (spreading computes these on one thread,
+// and they were half of its time at level 3). Equal to stencil() to rounding (tested).
+inline Stencil3 stencil3_four_point(const double* x) {
+  const v4d s = {x[0], x[1], x[2], 0.0};
+#ifdef __AVX__
+  const v4d f = __builtin_ia32_roundpd256(s, 0x9);  // floor, no precision exception
+  const v4d t = s - f;
+  const v4d q = __builtin_ia32_sqrtpd256(1.0 + 4.0 * t - 4.0 * t * t);
+#else  // RBCX_ARCH empty: the same lane by lane
+  const v4d f = {std::floor(s[0]), std::floor(s[1]), std::floor(s[2]), 0.0};
+  const v4d t = s - f;
+  const v4d r = 1.0 + 4.0 * t - 4.0 * t * t;
+  const v4d q = {std::sqrt(r[0]), std::sqrt(r[1]), std::sqrt(r[2]), 1.0};
+#endif
+  Stencil3 r;
+  for (int a = 0; a < 3; ++a) {
+    r.s[a].i0 = static_cast<int>(f[a]) - 1;
+    const v4d base = v4d{3.0, 3.0, 1.0, 1.0} + v4d{-2.0, -2.0, 2.0, 2.0} * t[a];
+    const v4d w = 0.125 * (base + v4d{-1.0, 1.0, 1.0, -1.0} * q[a]);
+    std::memcpy(r.s[a].w, &w, sizeof w);
+  }
+  return r;
+}
+
 // p[0..3] as a vector of doubles.
 template <class T>
 inline v4d row4(const T* p) {
@@ -56,12 +81,13 @@ inline void add_row4(T* p, const double* w, double g) {
   }
 }
 
-// Each unwrapped z-plane sums the nodes that reach it, bucket by bucket in node order: one
-// thread per plane, so the sums are the same for any thread count. The same thread first clears
-// what the last call wrote into its plane, so a plane's lines stay in one core's cache from
-// clearing to summing. (A range deeper than the box would map two planes onto one cell: then
-// one thread does all.) N, the kernel's width, is a constant so the loops unroll; the nodes
-// come packed in plane order, so a plane reads them in sequence.
+// Each z-plane of the box first clears what the last call wrote into it, then sums the nodes
+// that reach it, bucket by bucket in node order: one thread per plane, so the sums are the same
+// for any thread count, and a plane's lines stay in one core's cache from clearing to summing.
+// Blocks are unwrapped ranges of planes; every plane of either block that falls on box plane z
+// is done by z's thread, in ascending order (a block deeper than the box puts two on one z). N,
+// the kernel's width, is a constant so the loops unroll; the nodes come packed in plane order,
+// so a plane reads them in sequence.
 template <int N, class T>
 void spread_planes(const std::vector<SpreadNode>& nodes, const std::vector<int>& start, const Block& old_block,
                    const Block& block, lattice::Lattice<T>& lat) {
@@ -74,12 +100,15 @@ void spread_planes(const std::vector<SpreadNode>& nodes, const std::vector<int>&
   const bool had_old = old_block.hi[2] >= old_block.lo[2];
   const int u0 = had_old ? std::min(z0, old_block.lo[2]) : z0;
   const int u1 = had_old ? std::max(block.hi[2], old_block.hi[2]) : block.hi[2];
+  const int span = std::min(u1 - u0 + 1, p.nz);  // box planes touched, counted from u0
   const bool old_inside_x = old_block.lo[0] >= 0 && old_block.hi[0] < p.nx;
-#pragma omp parallel for schedule(static) if (u1 - u0 + 1 <= p.nz)
-  for (int zu = u0; zu <= u1; ++zu) {
-    const int z = wrap(zu, p.nz);
+  // The first plane of [lo, hi] on box plane z (beyond hi if none).
+  auto first_on = [&](int z, int lo) { return lo + wrap(z - lo, p.nz); };
+#pragma omp parallel for schedule(static)
+  for (int j = 0; j < span; ++j) {
+    const int z = wrap(u0 + j, p.nz);
     const std::size_t plane = lat.index(0, 0, z);
-    if (had_old && zu >= old_block.lo[2] && zu <= old_block.hi[2]) {
+    for (int zu = had_old ? first_on(z, old_block.lo[2]) : 1; had_old && zu <= old_block.hi[2]; zu += p.nz) {
       for (int y = old_block.lo[1]; y <= old_block.hi[1]; ++y) {
         const int yy = p.walls ? y : wrap(y, p.ny);
         if (yy < 0 || yy >= p.ny) continue;
@@ -97,49 +126,49 @@ void spread_planes(const std::vector<SpreadNode>& nodes, const std::vector<int>&
         }
       }
     }
-    const int zp = zu - z0;
-    if (zp < 0 || zp >= planes) continue;
-    for (int c = N - 1; c >= 0; --c) {
-      const int q = zp - c;  // bucket whose stencils reach this plane at their c-th plane
-      if (q < 0 || q >= planes) continue;
-      for (int k = start[q]; k < start[q + 1]; ++k) {
-        const SpreadNode& nd = nodes[static_cast<std::size_t>(k)];
-        const Stencil3& s3 = nd.s;
-        const double wz = s3.s[2].w[c];
-        const double f0 = nd.f[0] * wz, f1 = nd.f[1] * wz, f2 = nd.f[2] * wz;
-        const int x0 = s3.s[0].i0;
-        const bool no_wrap = x0 >= 0 && x0 + N <= p.nx;  // all but stencils across the x boundary
-        for (int b = 0; b < N; ++b) {
-          int y = s3.s[1].i0 + b;
-          if (p.walls) {
-            if (y < 0 || y >= p.ny) continue;  // beyond a wall: dropped
-          } else {
-            y = wrap(y, p.ny);
-          }
-          const double wy = s3.s[1].w[b];
-          const double g0 = f0 * wy, g1 = f1 * wy, g2 = f2 * wy;
-          const std::size_t row = plane + row_y * static_cast<std::size_t>(y);
-          if (no_wrap) {
-            // N consecutive cells: with the 4-point kernel one short vector per component.
-            const double* wx = s3.s[0].w;
-            if constexpr (N == 4) {
-              add_row4(fx + row + x0, wx, g0);
-              add_row4(fy + row + x0, wx, g1);
-              add_row4(fz + row + x0, wx, g2);
+    for (int zp = planes > 0 ? first_on(z, z0) - z0 : 0; zp < planes; zp += p.nz) {
+      for (int c = N - 1; c >= 0; --c) {
+        const int q = zp - c;  // bucket whose stencils reach this plane at their c-th plane
+        if (q < 0 || q >= planes) continue;
+        for (int k = start[q]; k < start[q + 1]; ++k) {
+          const SpreadNode& nd = nodes[static_cast<std::size_t>(k)];
+          const Stencil3& s3 = nd.s;
+          const double wz = s3.s[2].w[c];
+          const double f0 = nd.f[0] * wz, f1 = nd.f[1] * wz, f2 = nd.f[2] * wz;
+          const int x0 = s3.s[0].i0;
+          const bool no_wrap = x0 >= 0 && x0 + N <= p.nx;  // all but stencils across the x boundary
+          for (int b = 0; b < N; ++b) {
+            int y = s3.s[1].i0 + b;
+            if (p.walls) {
+              if (y < 0 || y >= p.ny) continue;  // beyond a wall: dropped
+            } else {
+              y = wrap(y, p.ny);
+            }
+            const double wy = s3.s[1].w[b];
+            const double g0 = f0 * wy, g1 = f1 * wy, g2 = f2 * wy;
+            const std::size_t row = plane + row_y * static_cast<std::size_t>(y);
+            if (no_wrap) {
+              // N consecutive cells: with the 4-point kernel one short vector per component.
+              const double* wx = s3.s[0].w;
+              if constexpr (N == 4) {
+                add_row4(fx + row + x0, wx, g0);
+                add_row4(fy + row + x0, wx, g1);
+                add_row4(fz + row + x0, wx, g2);
+              } else {
+                for (int a = 0; a < N; ++a) {
+                  fx[row + x0 + a] += T(wx[a] * g0);
+                  fy[row + x0 + a] += T(wx[a] * g1);
+                  fz[row + x0 + a] += T(wx[a] * g2);
+                }
+              }
             } else {
               for (int a = 0; a < N; ++a) {
-                fx[row + x0 + a] += T(wx[a] * g0);
-                fy[row + x0 + a] += T(wx[a] * g1);
-                fz[row + x0 + a] += T(wx[a] * g2);
+                const double wx = s3.s[0].w[a];
+                const std::size_t cell = row + static_cast<std::size_t>(wrap(x0 + a, p.nx));
+                fx[cell] += T(wx * g0);
+                fy[cell] += T(wx * g1);
+                fz[cell] += T(wx * g2);
               }
-            }
-          } else {
-            for (int a = 0; a < N; ++a) {
-              const double wx = s3.s[0].w[a];
-              const std::size_t cell = row + static_cast<std::size_t>(wrap(x0 + a, p.nx));
-              fx[cell] += T(wx * g0);
-              fy[cell] += T(wx * g1);
-              fz[cell] += T(wx * g2);
             }
           }
         }
@@ -160,7 +189,10 @@ void Spreader<T>::spread(const Points& X, const Points& F, lattice::Lattice<T>& 
   st.resize(static_cast<std::size_t>(count));
   // 12 kernel evaluations per node, on one thread: in parallel they saved less than the other
   // core then lost reading the half it had not computed (measured at level 3).
-  for (Eigen::Index i = 0; i < count; ++i) st[static_cast<std::size_t>(i)] = stencil3(kernel_, X, i);
+  if (kernel_ == Kernel::four_point)
+    for (Eigen::Index i = 0; i < count; ++i) st[static_cast<std::size_t>(i)] = stencil3_four_point(&X(0, i));
+  else
+    for (Eigen::Index i = 0; i < count; ++i) st[static_cast<std::size_t>(i)] = stencil3(kernel_, X, i);
   if (count == 0) {
     block_ = Block{};
   } else {

@@ -2,8 +2,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <type_traits>
 
 #include "coupling/ib.hpp"
 
@@ -96,6 +98,56 @@ TEST(ImmersedBoundary, SpreadingConservesTotalForceAndClearsItsOldCells) {
         for (int y = 0; y < 12; ++y)
           for (int x = 0; x < 12; ++x) rest += std::abs(lat.force(a)[lat.index(x, y, z)]);
     EXPECT_EQ(rest, 0.0);
+  }
+}
+
+// Seed eq. 8 cell by cell: each cell holds F phi(x - X) phi(y - Y) phi(z - Z) (periodic
+// distances), for nodes anywhere in a cell and across the periodic faces, in both precisions:
+// the stencils computed for all three axes at once and the rows added as vectors give the
+// kernel's own values.
+template <class T>
+void expect_kernel_products(Kernel k) {
+  lattice::Params p;
+  p.nx = 13;
+  p.ny = 11;
+  p.nz = 12;
+  p.tau = 0.8;
+  p.walls = false;
+  p.force_field = true;
+  lattice::Lattice<T> lat(p);
+  Spreader<T> sp(k);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 14.0);
+  for (int t = 0; t < 60; ++t) {
+    Points X(3, 1), F(3, 1);
+    X << u(rng), u(rng), u(rng);
+    if (t < 6) X(t % 3, 0) = std::floor(X(t % 3, 0)) + (t < 3 ? 0.0 : 0.5);  // on a node, half-way
+    F << 1.0, -2.0, 0.75;
+    sp.spread(X, F, lat);
+    auto dist = [](double a, double b, int n) {
+      double d = std::fmod(a - b, n);
+      if (d > 0.5 * n) d -= n;
+      if (d < -0.5 * n) d += n;
+      return d;
+    };
+    double worst = 0.0;
+    for (int z = 0; z < p.nz; ++z)
+      for (int y = 0; y < p.ny; ++y)
+        for (int x = 0; x < p.nx; ++x) {
+          const double w = phi(k, dist(x, X(0, 0), p.nx)) * phi(k, dist(y, X(1, 0), p.ny)) *
+                           phi(k, dist(z, X(2, 0), p.nz));
+          for (int a = 0; a < 3; ++a)
+            worst = std::max(worst, std::abs(static_cast<double>(lat.force(a)[lat.index(x, y, z)]) - F(a, 0) * w));
+        }
+    const double tolerance = std::is_same_v<T, float> ? 2e-7 : 1e-15;  // a rounding of the largest term
+    EXPECT_LT(worst, tolerance) << name(k) << " at " << X.transpose();
+  }
+}
+
+TEST(ImmersedBoundary, SpreadingPutsTheKernelProductOnEveryCell) {
+  for (Kernel k : kernels) {
+    expect_kernel_products<double>(k);
+    expect_kernel_products<float>(k);
   }
 }
 
