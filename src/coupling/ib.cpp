@@ -183,16 +183,6 @@ void Spreader<T>::spread(const Points& X, const Points& F, lattice::Lattice<T>& 
   const Block old_block = block_;
   const Eigen::Index count = X.cols();
   const int n = width(kernel_);
-  // Members, not locals: a fresh allocation of this size each step is a fresh mmap whose pages
-  // the kernel zeroes (measured: 7% of a level-4 step).
-  std::vector<Stencil3>& st = st_;
-  st.resize(static_cast<std::size_t>(count));
-  // 12 kernel evaluations per node, on one thread: in parallel they saved less than the other
-  // core then lost reading the half it had not computed (measured at level 3).
-  if (kernel_ == Kernel::four_point)
-    for (Eigen::Index i = 0; i < count; ++i) st[static_cast<std::size_t>(i)] = stencil3_four_point(&X(0, i));
-  else
-    for (Eigen::Index i = 0; i < count; ++i) st[static_cast<std::size_t>(i)] = stencil3(kernel_, X, i);
   if (count == 0) {
     block_ = Block{};
   } else {
@@ -203,18 +193,31 @@ void Spreader<T>::spread(const Points& X, const Points& F, lattice::Lattice<T>& 
       block_.hi[a] = stencil_first(kernel_, xhi[a]) + n - 1;
     }
   }
-  // Nodes sorted by the first plane of their stencil (a stable counting sort), packed with
-  // their forces: a plane then reads only the n buckets that reach it, in sequence.
+  // Nodes sorted by the first plane of their stencil (a stable counting sort), each stencil
+  // computed straight into its place beside the node's force: a plane then reads only the n
+  // buckets that reach it, in sequence. On one thread: in parallel the 12 kernel evaluations
+  // per node saved less than the planes' threads then lost reading what the other core wrote
+  // (measured at level 3). The buffers are members, not locals: a fresh allocation of this size
+  // each step is a fresh mmap whose pages the kernel zeroes (measured: 7% of a level-4 step).
   const int z0 = block_.lo[2], planes = block_.hi[2] - block_.lo[2] + 1;
   std::vector<int>& start = plane_start_;
   start.assign(static_cast<std::size_t>(std::max(planes, 0)) + 1, 0);
-  for (const Stencil3& s3 : st) ++start[static_cast<std::size_t>(s3.s[2].i0 - z0) + 1];
+  first_plane_.resize(static_cast<std::size_t>(count));
+  for (Eigen::Index i = 0; i < count; ++i) {
+    const int q = stencil_first(kernel_, X(2, i)) - z0;
+    first_plane_[static_cast<std::size_t>(i)] = q;
+    ++start[static_cast<std::size_t>(q) + 1];
+  }
   for (int q = 0; q < planes; ++q) start[q + 1] += start[q];
   packed_.resize(static_cast<std::size_t>(count));
   fill_.assign(start.begin(), start.end() - 1);
   for (Eigen::Index i = 0; i < count; ++i) {
-    const Stencil3& s3 = st[static_cast<std::size_t>(i)];
-    packed_[static_cast<std::size_t>(fill_[s3.s[2].i0 - z0]++)] = {s3, {F(0, i), F(1, i), F(2, i)}, static_cast<int>(i)};
+    SpreadNode& nd = packed_[static_cast<std::size_t>(fill_[first_plane_[static_cast<std::size_t>(i)]]++)];
+    nd.s = kernel_ == Kernel::four_point ? stencil3_four_point(&X(0, i)) : stencil3(kernel_, X, i);
+    nd.f[0] = F(0, i);
+    nd.f[1] = F(1, i);
+    nd.f[2] = F(2, i);
+    nd.node = static_cast<int>(i);
   }
   switch (n) {
     case 2: spread_planes<2, T>(packed_, start, old_block, block_, lat); break;

@@ -38,17 +38,17 @@ class Spreader {
   explicit Spreader(Kernel k) : kernel_(k) {}
   void spread(const Points& X, const Points& F, lattice::Lattice<T>& lat);
   Kernel kernel() const { return kernel_; }
-  // The nodes' stencils of the last spread, in node order, and packed in plane order
-  // (interpolate_kept reuses them).
-  const std::vector<Stencil3>& stencils() const { return st_; }
+  // The nodes of the last spread in plane order, with their stencils (interpolate_kept reuses
+  // them).
   const std::vector<SpreadNode>& packed() const { return packed_; }
 
  private:
   Kernel kernel_;
   Block block_;                          // the block the last call wrote
-  std::vector<Stencil3> st_;             // per node, kept between calls (no realloc)
-  std::vector<SpreadNode> packed_;       // nodes sorted by their first z-plane, with forces
-  std::vector<int> plane_start_, fill_;  // where each plane's bucket starts in packed_
+  // Kept between calls (no reallocation): nodes sorted by their first z-plane with stencils
+  // and forces, where each plane's bucket starts, each node's first plane.
+  std::vector<SpreadNode> packed_;
+  std::vector<int> plane_start_, fill_, first_plane_;
 };
 
 // Interpolates the lattice velocity (the Guo velocity, including the half-force shift of the
