@@ -24,7 +24,9 @@ const char* lattice_usage =
     "19 stores + 3 force loads per cell (328 B double, 164 B float; 304 and 152 with\n"
     "--no-force, where the reference has no read streams either); the reference's best of\n"
     "no software prefetch and prefetch 4 and 8 lines ahead. The STREAM triad is shown\n"
-    "beside it, counted as 24 B (STREAM) and 32 B (with write-allocate) per element.\n";
+    "beside it, counted as 24 B (STREAM) and 32 B (with write-allocate) per element. JSON\n"
+    "traffic_fraction counts the kernel's whole rows (ghost-cell lines included) as the\n"
+    "reference counts its own: roofline_fraction x row_pitch_per_cells.\n";
 
 }  // namespace
 
@@ -93,12 +95,14 @@ int bench_lattice_cmd(int argc, char** argv) {
           "\"seconds\": %.6f, \"mlups\": %.3f, \"bytes_per_update\": %.0f, \"roofline_bytes\": %.0f, "
           "\"bandwidth_gbs\": %.4f, \"stream_triad_gbs\": %.4f, \"roofline_fraction\": %.4f, "
           "\"mlups_mean\": %.3f, \"roofline_fraction_mean\": %.4f, \"roofline_reference\": \"in_place\", "
+          "\"row_pitch_per_cells\": %.4f, \"traffic_fraction\": %.4f, "
           "\"in_place_gbs\": %.4f, \"in_place_streams\": %d, \"in_place_read_streams\": %d, \"in_place_prefetch_lines\": %d, \"in_place_elements\": %zu, \"in_place_row\": %zu, "
           "\"in_place_rows\": %zu, "
           "\"in_place_element_bytes\": %zu, \"stream_triad_write_allocate_gbs\": %.4f, \"triad_fraction\": %.4f}%s\n",
           r.config.size, r.config.threads, r.config.precision.c_str(), r.config.force_field ? "true" : "false",
           r.steps, r.seconds, r.mlups, r.bytes_per_update, r.roofline_bytes, r.bandwidth * 1e-9,
           r.stream_bandwidth * 1e-9, r.roofline_fraction, r.mlups_mean, r.roofline_fraction_mean,
+          r.row_pitch_per_cells, r.traffic_fraction,
           r.in_place.bytes_per_second * 1e-9, r.in_place.streams, r.in_place.read_streams, r.in_place.prefetch_lines, r.in_place.elements, r.in_place.row,
           r.in_place.rows, r.in_place.element_bytes,
           r.stream_write_allocate_bandwidth * 1e-9, r.triad_fraction, k + 1 < results.size() ? "," : "");

@@ -58,6 +58,8 @@ LatticeBenchResult run(const LatticeBenchConfig& cfg, const StreamResult& triad)
   r.in_place = ref;
   r.roofline_fraction = r.bandwidth / ref.bytes_per_second;
   r.roofline_fraction_mean = r.mlups_mean * 1e6 * r.roofline_bytes / ref.bytes_per_second;
+  r.row_pitch_per_cells = static_cast<double>(lat.row_pitch()) / cfg.size;
+  r.traffic_fraction = r.roofline_fraction * r.row_pitch_per_cells;
   r.stream_bandwidth = triad.bytes_per_second;
   r.stream_write_allocate_bandwidth = triad.write_allocate_bytes_per_second;
   r.triad_fraction = triad.bytes_per_second > 0 ? r.bandwidth / triad.bytes_per_second : 0.0;

@@ -157,40 +157,46 @@ TEST(Cli, BenchStepSceneReportsEveryStageByName) {
 // lattice's stride, in the row's precision, and the force field's 3 read beside them when the
 // row has one), never over a bandwidth of another pattern, and both sides count the same bytes.
 TEST(Cli, BenchLatticeJsonCarriesTheNamedFields) {
-  for (const char* precision : {"float", "double"})
-  for (bool force : {true, false}) {
-    const Result r = rbcx(std::string("bench lattice --sizes 16 --threads 1 --precision ") + precision +
-                          " --seconds 0.05 --json" + (force ? "" : " --no-force"));
-    ASSERT_EQ(r.code, 0) << r.out;
-    for (const char* k : {"\"size\": 16", "\"threads\": 1", "\"mlups\": ", "\"roofline_fraction\": ",
-                          "\"mlups_mean\": ", "\"roofline_fraction_mean\": ", "\"stream_triad_gbs\": ",
-                          "\"roofline_reference\": \"in_place\"", "\"in_place_streams\": 19",
-                          "\"stream_triad_write_allocate_gbs\": ", "\"triad_fraction\": "})
-      EXPECT_THAT(r.out, HasSubstr(k));
-    EXPECT_THAT(r.out, HasSubstr(std::string("\"precision\": \"") + precision + "\""));
-    auto number = [&](const std::string& key) {
-      const std::size_t at = r.out.find("\"" + key + "\": ");
-      return at == std::string::npos ? -1.0 : std::stod(r.out.substr(at + key.size() + 4));
-    };
-    const double best = number("mlups"), mean = number("mlups_mean");
-    EXPECT_GT(mean, 0.0);
-    EXPECT_GE(best, mean);
-    // The reference's pattern is the row's: its element size is the precision's, its arrays the
-    // lattice's (16^3 with a ghost cell at each end of every x-row, padded to cache lines).
-    const double element = std::string(precision) == "float" ? 4.0 : 8.0;
-    EXPECT_EQ(number("in_place_element_bytes"), element);
-    EXPECT_THAT(r.out, HasSubstr(force ? "\"force_field\": true" : "\"force_field\": false"));
-    EXPECT_EQ(number("in_place_read_streams"), force ? 3.0 : 0.0);
-    EXPECT_EQ(number("roofline_bytes"), (2 * 19 + (force ? 3 : 0)) * element);
-    EXPECT_EQ(number("roofline_bytes"), number("bytes_per_update"));
-    EXPECT_GE(number("in_place_row"), 18.0);
-    EXPECT_EQ(number("in_place_rows"), 16.0 * 16);
-    EXPECT_GE(number("in_place_elements"), number("in_place_row") * number("in_place_rows"));
-    EXPECT_NEAR(number("roofline_fraction"), number("bandwidth_gbs") / number("in_place_gbs"),
-                1e-3 * number("roofline_fraction") + 1e-4);
-    EXPECT_NEAR(number("triad_fraction"), number("bandwidth_gbs") / number("stream_triad_gbs"),
-                1e-3 * number("triad_fraction") + 1e-4);
-    EXPECT_NEAR(number("stream_triad_write_allocate_gbs") / number("stream_triad_gbs"), 32.0 / 24.0, 1e-3);
+  for (const char* precision : {"float", "double"}) {
+    for (bool force : {true, false}) {
+      const Result r = rbcx(std::string("bench lattice --sizes 16 --threads 1 --precision ") + precision +
+                            " --seconds 0.05 --json" + (force ? "" : " --no-force"));
+      ASSERT_EQ(r.code, 0) << r.out;
+      for (const char* k : {"\"size\": 16", "\"threads\": 1", "\"mlups\": ", "\"roofline_fraction\": ",
+                            "\"mlups_mean\": ", "\"roofline_fraction_mean\": ", "\"stream_triad_gbs\": ",
+                            "\"roofline_reference\": \"in_place\"", "\"in_place_streams\": 19",
+                            "\"stream_triad_write_allocate_gbs\": ", "\"triad_fraction\": "})
+        EXPECT_THAT(r.out, HasSubstr(k));
+      EXPECT_THAT(r.out, HasSubstr(std::string("\"precision\": \"") + precision + "\""));
+      auto number = [&](const std::string& key) {
+        const std::size_t at = r.out.find("\"" + key + "\": ");
+        return at == std::string::npos ? -1.0 : std::stod(r.out.substr(at + key.size() + 4));
+      };
+      const double best = number("mlups"), mean = number("mlups_mean");
+      EXPECT_GT(mean, 0.0);
+      EXPECT_GE(best, mean);
+      // The reference's pattern is the row's: its element size is the precision's, its arrays the
+      // lattice's (16^3 with a ghost cell at each end of every x-row, padded to cache lines).
+      const double element = std::string(precision) == "float" ? 4.0 : 8.0;
+      EXPECT_EQ(number("in_place_element_bytes"), element);
+      EXPECT_THAT(r.out, HasSubstr(force ? "\"force_field\": true" : "\"force_field\": false"));
+      EXPECT_EQ(number("in_place_read_streams"), force ? 3.0 : 0.0);
+      EXPECT_EQ(number("roofline_bytes"), (2 * 19 + (force ? 3 : 0)) * element);
+      EXPECT_EQ(number("roofline_bytes"), number("bytes_per_update"));
+      EXPECT_GE(number("in_place_row"), 18.0);
+      EXPECT_EQ(number("in_place_rows"), 16.0 * 16);
+      EXPECT_GE(number("in_place_elements"), number("in_place_row") * number("in_place_rows"));
+      EXPECT_NEAR(number("roofline_fraction"), number("bandwidth_gbs") / number("in_place_gbs"),
+                  1e-3 * number("roofline_fraction") + 1e-4);
+      // The physical-traffic figure: the same ratio with every line of the row counted, as the
+      // reference counts them.
+      EXPECT_NEAR(number("row_pitch_per_cells"), number("in_place_row") / 16.0, 1e-4);
+      EXPECT_NEAR(number("traffic_fraction"), number("roofline_fraction") * number("row_pitch_per_cells"),
+                  1e-3 * number("traffic_fraction") + 1e-4);
+      EXPECT_NEAR(number("triad_fraction"), number("bandwidth_gbs") / number("stream_triad_gbs"),
+                  1e-3 * number("triad_fraction") + 1e-4);
+      EXPECT_NEAR(number("stream_triad_write_allocate_gbs") / number("stream_triad_gbs"), 32.0 / 24.0, 1e-3);
+    }
   }
 }
 
