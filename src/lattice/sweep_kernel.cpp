@@ -113,7 +113,8 @@ template <int I, bool Shift, class T>
   }
 }
 // The last, partial vector of a row: n < lanes cells, so a shift by +1 needs nothing from
-// the next line, and lanes at or beyond n are zero.
+// the next line (the ghost at x = nx is in the carried one); lanes at or beyond n are relaxed
+// but not stored.
 template <int I, bool Shift, class T>
 [[gnu::always_inline]] inline simd::Vec<T> load_shifted_tail(const T* p, int x, typename simd::Vec<T>::mask m,
                                                              const simd::Vec<T>& carry) {
