@@ -15,8 +15,10 @@ using membrane::Points;
 
 // Spreads nodal forces F (3 x Nn, force per node) into the lattice's force-density field
 // (seed eq. 8: f(x) = sum_s F_s delta(x - X_s), dx = 1). Remembers the block of cells it wrote,
-// so the next call clears only those instead of the whole field. Parallel over z-planes, each
-// plane summing its nodes in node order: the same sums for any thread count.
+// so the next call clears only those instead of the whole field. Parallel over the box's
+// z-planes: each plane is cleared and summed by one thread, bucket by bucket of the nodes whose
+// stencils start in a plane, each bucket in node order: the same sums for any thread count.
+
 // The 3-D stencil of one node: per axis the first lattice node and the weights.
 struct Stencil3 {
   Stencil1D s[3];
