@@ -19,10 +19,11 @@ inline Stencil3 stencil3(Kernel k, const Points& X, Eigen::Index i) {
 }
 
 using v4d = double __attribute__((vector_size(32)));
+using v4f = float __attribute__((vector_size(16)));
 
 // The 4-point stencils of one node on all three axes at once: delta.hpp's closed form with the
 // three floors and square roots as one vector each (spreading computes these on one thread,
-// and they were half of its time at level 3). Equal to stencil() to rounding (tested).
+// where they and the packing were about 40% of its time at level 3). Equal to stencil() to rounding (tested).
 inline Stencil3 stencil3_four_point(const double* x) {
   const v4d s = {x[0], x[1], x[2], 0.0};
 #ifdef __AVX__
@@ -53,7 +54,6 @@ inline v4d row4(const T* p) {
     std::memcpy(&v, p, sizeof v);
     return v;
   } else {
-    using v4f = float __attribute__((vector_size(16)));
     v4f v;
     std::memcpy(&v, p, sizeof v);
     return __builtin_convertvector(v, v4d);
@@ -73,7 +73,6 @@ inline void add_row4(T* p, const double* w, double g) {
     pv += add;
     std::memcpy(p, &pv, sizeof pv);
   } else {
-    using v4f = float __attribute__((vector_size(16)));
     v4f pv;
     std::memcpy(&pv, p, sizeof pv);
     pv += __builtin_convertvector(add, v4f);
