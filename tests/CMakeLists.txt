@@ -21,6 +21,10 @@ rbcx_test(test_lattice_fast fast
   lattice/test_conservation.cpp
   lattice/test_couette.cpp
   lattice/test_sweep_reference.cpp)
+# The sweep's AVX2 build too (sweep_dispatch.cpp picks AVX-512 where the CPU has it): the same
+# comparisons with the kernel forced.
+gtest_discover_tests(test_lattice_fast TEST_PREFIX avx2. TEST_FILTER "LatticeSweep.*"
+                     PROPERTIES LABELS fast ENVIRONMENT "OMP_NUM_THREADS=1;RBCX_ISA=avx2" DISCOVERY_TIMEOUT 60)
 rbcx_test(test_lattice_validation validation
   lattice/test_poiseuille.cpp
   lattice/test_shear_wave.cpp

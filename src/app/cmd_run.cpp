@@ -145,6 +145,7 @@ int cmd_run(int argc, char** argv) {
     st.t_star = resume.t_star;
     st.X = std::move(resume.positions);
     st.populations = std::move(resume.populations);
+    st.population_layout = resume.population_layout;
     try {
       runner.resume(st, resume.samples, resume.snapshots, series_so_far(h5, resume.samples));
       results.resume(std::make_unique<RunOutput>(h5, sc, runner.simulation(), resume.samples, resume.snapshots));

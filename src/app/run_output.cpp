@@ -144,6 +144,7 @@ void Checkpointer::write(const run::Runner& r, const sim::State& st, long sample
   c.t_star = st.t_star;
   c.positions = st.X;
   c.populations = st.populations;
+  c.population_layout = st.population_layout;
   c.samples = samples;
   c.snapshots = snapshots;
   io::write_checkpoint(path_, c);

@@ -49,6 +49,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
     put(f, "samples", H5T_NATIVE_LONG, &c.samples);
     put(f, "snapshots", H5T_NATIVE_LONG, &c.snapshots);
     put(f, "t_star", H5T_NATIVE_DOUBLE, &c.t_star);
+    put(f, "population_layout", H5T_NATIVE_INT, &c.population_layout);
     const hsize_t n[1] = {c.populations.size()};
     put_array(f, "populations", 1, n, c.populations.data());
     const hsize_t x[2] = {static_cast<hsize_t>(c.positions.cols()), 3};
@@ -106,6 +107,7 @@ Checkpoint read_checkpoint(const std::string& path) {
   get("samples", H5T_NATIVE_LONG, &c.samples);
   get("snapshots", H5T_NATIVE_LONG, &c.snapshots);
   get("t_star", H5T_NATIVE_DOUBLE, &c.t_star);
+  if (H5Aexists(f, "population_layout") > 0) get("population_layout", H5T_NATIVE_INT, &c.population_layout);
   auto array = [&](const char* name, int rank, hsize_t* dims) {
     if (H5Lexists(f, name, H5P_DEFAULT) <= 0) fail(std::string("no /") + name);
     hid_t d = H5Dopen2(f, name, H5P_DEFAULT);

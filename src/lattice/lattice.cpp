@@ -46,8 +46,7 @@ Lattice<T>::Lattice(const Params& p) : p_(p) {
   // fall into the same cache sets.
   const std::size_t page = 4096 / sizeof(T);
   const std::size_t line = 64 / sizeof(T);
-  first_ = line;
-  pitch_ = (first_ + p_.nx + 1 + line - 1) / line * line;
+  pitch_ = (static_cast<std::size_t>(p_.nx) + line - 1) / line * line;
   stored_ = pitch_ * p_.ny * p_.nz;
   for (int i = 0; i < Q; ++i)
     upwind_[i] = static_cast<std::ptrdiff_t>(c[i][0]) +
@@ -91,23 +90,9 @@ void Lattice<T>::init_shear() {
 }
 
 template <class T>
-std::size_t Lattice<T>::slot_index(int i, int x, int y, int z) const {
-  const int ys = y - c[i][1];
-  const bool bounced = p_.walls && (ys < 0 || ys >= p_.ny);
-  if (steps_ % 2 == 0 && !bounced) {
-    if (c[i][0] == 1 && x == 0) return index(p_.nx, y, z);
-    if (c[i][0] == -1 && x == p_.nx - 1) return index(-1, y, z);
-  }
-  return index(x, y, z);
-}
-
-template <class T>
 void Lattice<T>::set_cell(int x, int y, int z, const double f[Q]) {
-  // Written where the next even step looks for them (slot_index), and into the real cell.
-  for (int i = 0; i < Q; ++i) {
-    pop(i)[index(x, y, z)] = T(f[i] - w[i]);
-    pop(i)[slot_index(i, x, y, z)] = T(f[i] - w[i]);
-  }
+  // The natural layout is the one the next (even) step reads: steps_ is 0 here.
+  for (int i = 0; i < Q; ++i) pop(i)[index(x, y, z)] = T(f[i] - w[i]);
 }
 
 template <class T>
@@ -158,18 +143,13 @@ template <class T>
 void Lattice<T>::shifted_populations(int x, int y, int z, double h[Q]) const {
   const std::size_t idx = index(x, y, z);
   if (steps_ % 2 == 0) {
-    // Natural layout; only the x-edge cells may still have values in the ghosts.
-    if (x > 0 && x < p_.nx - 1) {
-      for (int i = 0; i < Q; ++i) h[i] = pop(i)[idx];
-    } else {
-      for (int i = 0; i < Q; ++i) h[i] = pop(i)[slot_index(i, x, y, z)];
-    }
+    for (int i = 0; i < Q; ++i) h[i] = pop(i)[idx];
     return;
   }
   // After an even step the value that will arrive along c_i sits in the opposite slot of the
-  // upwind cell (the ghosts stand in across x), or, off a wall, in this cell's own slot i
-  // (bounced, plus Ladd's term). Away from the y walls and the z wrap that is a fixed offset.
-  if (y > 0 && y < p_.ny - 1 && z > 0 && z < p_.nz - 1) {
+  // upwind cell (x and z wrapped), or, off a wall, in this cell's own slot i (bounced, plus
+  // Ladd's term). Away from the walls and the x and z wraps that is a fixed offset.
+  if (x > 0 && x < p_.nx - 1 && y > 0 && y < p_.ny - 1 && z > 0 && z < p_.nz - 1) {
     for (int i = 0; i < Q; ++i) h[i] = pop(opposite(i))[idx - upwind_[i]];
     return;
   }
@@ -212,16 +192,14 @@ Macro Lattice<T>::macro(int x, int y, int z) const {
   return m;
 }
 
-// Total mass without visiting cells one by one: every stored real slot is read by exactly one
-// cell at the next collision (wall bounces read their own cell's slot, and their Ladd terms
-// cancel between +x and -x), except, after an odd step, the values parked in the x ghosts,
-// which replace the real edge slots they stand for. Row sums are added in order, so the result
-// does not depend on the thread count.
+// Total mass without visiting cells one by one: every stored slot of a cell is read by exactly
+// one cell at the next collision (wall bounces read their own cell's slot, and their Ladd terms
+// cancel between +x and -x), so the sum of all slots is the sum of rho. Row sums are added in
+// order, so the result does not depend on the thread count.
 template <class T>
 double Lattice<T>::mass() const {
   const int rows = p_.ny * p_.nz;
   std::vector<double> row_sum(static_cast<std::size_t>(rows), 0.0);
-  const bool ghosts_hold_values = steps_ % 2 == 0 && steps_ > 0;
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (int r = 0; r < rows; ++r) {
     const int y = r % p_.ny, z = r / p_.ny;
@@ -230,11 +208,6 @@ double Lattice<T>::mass() const {
     for (int i = 0; i < Q; ++i) {
       const T* a = pop(i) + base;
       for (int x = 0; x < p_.nx; ++x) s += a[x];
-      if (!ghosts_hold_values) continue;
-      const int ys = y - c[i][1];
-      if (p_.walls && (ys < 0 || ys >= p_.ny)) continue;  // refilled by a bounce, not across x
-      if (c[i][0] == 1) s += a[p_.nx] - a[0];
-      if (c[i][0] == -1) s += a[-1] - a[p_.nx - 1];
     }
     row_sum[r] = s;
   }
@@ -258,13 +231,64 @@ std::array<double, 3> Lattice<T>::momentum() const {
 }
 
 template <class T>
-void Lattice<T>::restore_state(const T* data, std::size_t n, long steps) {
-  if (n != state_size() || steps < 0)
-    throw std::invalid_argument("lattice state of " + std::to_string(n) + " values does not fit this lattice (" +
-                                std::to_string(state_size()) + ")");
-  std::copy_n(data, n, f_.get());
+void Lattice<T>::restore_state(const T* data, std::size_t n, long steps, int layout) {
+  if (layout != 1 && layout != state_layout)
+    throw std::invalid_argument("lattice state layout " + std::to_string(layout) + " is unknown (this rbcx reads 1 and " +
+                                std::to_string(state_layout) + ")");
+  if (steps < 0) throw std::invalid_argument("lattice state at step " + std::to_string(steps) + " (must be >= 0)");
+  if (layout == state_layout) {
+    if (n != state_size())
+      throw std::invalid_argument("lattice state of " + std::to_string(n) + " values does not fit this lattice (" +
+                                  std::to_string(state_size()) + ")");
+    std::copy_n(data, n, f_.get());
+  } else {
+    steps_ = steps;  // the conversion reads the parity
+    restore_layout1(data, n);
+  }
   steps_ = steps;
   velocity_kept_ = false;
+}
+
+// Layout 1 (rbcx before issue 19's change): rows began one cache line in, with a ghost cell at
+// x = -1 just before x = 0 and one at x = nx, pitch1 = nx + 2 rounded up past the first line.
+// After an odd step (steps even and > 0) the values streamed across the x boundary were still
+// in the ghosts: slot i of the edge cell with c_ix = +1 (x = 0) at x = nx, with c_ix = -1
+// (x = nx - 1) at x = -1, unless a wall bounce refilled it in place. After an even step the
+// ghosts held copies of the real slots, which layout 2 reads across x itself.
+template <class T>
+void Lattice<T>::restore_layout1(const T* data, std::size_t n) {
+  const std::size_t page = 4096 / sizeof(T);
+  const std::size_t line = 64 / sizeof(T);
+  const std::size_t first1 = line;
+  const std::size_t pitch1 = (first1 + p_.nx + 1 + line - 1) / line * line;
+  const std::size_t stored1 = pitch1 * p_.ny * p_.nz;
+  const std::size_t stride1 = (stored1 + page - 1) / page * page + 192 / sizeof(T);
+  if (n != Q * stride1)
+    throw std::invalid_argument("lattice state of " + std::to_string(n) + " values (layout 1) does not fit this lattice (" +
+                                std::to_string(Q * stride1) + ")");
+  auto index1 = [&](int x, int y, int z) {
+    return static_cast<std::size_t>(static_cast<std::ptrdiff_t>(first1) + x) +
+           pitch1 * (static_cast<std::size_t>(y) + static_cast<std::size_t>(p_.ny) * z);
+  };
+  const bool ghosts_hold_values = steps_ % 2 == 0;
+  std::fill_n(f_.get(), state_size(), T(0));
+  for (int i = 0; i < Q; ++i) {
+    const T* in = data + static_cast<std::size_t>(i) * stride1;
+    T* out = pop(i);
+    for (int z = 0; z < p_.nz; ++z)
+      for (int y = 0; y < p_.ny; ++y) {
+        const int ys = y - c[i][1];
+        const bool bounced = p_.walls && (ys < 0 || ys >= p_.ny);
+        for (int x = 0; x < p_.nx; ++x) {
+          int xs = x;
+          if (ghosts_hold_values && !bounced) {
+            if (c[i][0] == 1 && x == 0) xs = p_.nx;
+            if (c[i][0] == -1 && x == p_.nx - 1) xs = -1;
+          }
+          out[index(x, y, z)] = in[index1(xs, y, z)];
+        }
+      }
+  }
 }
 
 template <class T>
@@ -283,7 +307,6 @@ void Lattice<T>::step() {
   a.row_slot = row_slot_.empty() ? nullptr : row_slot_.data();
   a.velocity = row_slot_.empty() ? nullptr : velocity_.data();
   a.stride = stride_;
-  a.first = first_;
   a.pitch = pitch_;
   a.nx = p_.nx;
   a.ny = p_.ny;

@@ -1,9 +1,11 @@
 #pragma once
 // The D3Q19 fluid: storage, boundaries and the fused stream-collide step.
 //
-// Layout: structure of arrays, one array per direction, x fastest; each x-row carries one ghost
-// cell at either end (x = -1 and x = nx) that stands in for the periodic neighbour, so the
-// sweep's vector loops never wrap (see sweep_kernel.cpp). Streaming is in place by
+// Layout: structure of arrays, one array per direction, x fastest; every x-row starts a cache
+// line and holds just its nx cells (padded to whole lines when nx is not a multiple of one):
+// the sweep wraps x itself at the row's two ends (see sweep_kernel.cpp), so a step moves no
+// line but the cells' own (issue 19: ghost cells at x = -1 and x = nx cost every row two extra
+// lines, 12.5% of the traffic in double at 128^3). Streaming is in place by
 // the AA pattern (Bailey et al. 2009): an even step reads and writes a cell's own 19 slots
 // (writing each post-collision value into the opposite slot), an odd step reads from the
 // neighbours' opposite slots and writes to the neighbours' own slots. Both steps touch exactly
@@ -39,12 +41,15 @@ class Lattice {
   const Params& params() const { return p_; }
   std::size_t cells() const { return n_; }
   long steps() const { return steps_; }
-  // The raw state for checkpoints: the populations in their storage layout (parity, ghosts and
-  // padding included) and the step count. restore_state throws std::invalid_argument if the
-  // size does not match this lattice's.
+  // The raw state for checkpoints: the populations in their storage layout (parity and padding
+  // included) and the step count. Layout 2 is this one; layout 1, with a ghost cell at each end
+  // of every row (checkpoints written before issue 19's change), is converted on restore.
+  // restore_state throws std::invalid_argument if the size does not match this lattice's in
+  // the layout named, or the layout is unknown.
+  static constexpr int state_layout = 2;
   std::size_t state_size() const { return static_cast<std::size_t>(d3q19::Q) * stride_; }
   const T* state() const { return f_.get(); }
-  void restore_state(const T* data, std::size_t n, long steps);
+  void restore_state(const T* data, std::size_t n, long steps, int layout = state_layout);
   // Shear rate of the wall-driven Couette flow, 2 U / ny (walls ny apart).
   // Changes the wall speed from the next step on (a live change of the shear rate); validated
   // like Params::wall_speed, throws std::invalid_argument.
@@ -91,10 +96,9 @@ class Lattice {
     for (long s = 0; s < n; ++s) step();
   }
 
-  // Storage index of cell (x, y, z); x may be -1 or nx (the row's ghost cells).
+  // Storage index of cell (x, y, z), 0 <= x < nx.
   std::size_t index(int x, int y, int z) const {
-    return first_ + static_cast<std::ptrdiff_t>(x) +
-           pitch_ * (static_cast<std::size_t>(y) + static_cast<std::size_t>(p_.ny) * z);
+    return static_cast<std::size_t>(x) + pitch_ * (static_cast<std::size_t>(y) + static_cast<std::size_t>(p_.ny) * z);
   }
   // The 19 populations f_i (not shifted) that the next collision at this cell will read.
   void populations(int x, int y, int z, double f[d3q19::Q]) const;
@@ -119,16 +123,13 @@ class Lattice {
   T* pop(int i) { return f_.get() + static_cast<std::size_t>(i) * stride_; }
   const T* pop(int i) const { return f_.get() + static_cast<std::size_t>(i) * stride_; }
   void set_cell(int x, int y, int z, const double f[d3q19::Q]);
-  // Where the current value of slot i of cell (x, y, z) is stored: after an odd step the values
-  // streamed across the periodic x boundary still sit in the ghost cells.
-  std::size_t slot_index(int i, int x, int y, int z) const;
+  void restore_layout1(const T* data, std::size_t n);
 
   Params p_;
-  std::size_t n_ = 0;       // cells (without ghosts)
+  std::size_t n_ = 0;       // cells
   std::size_t stored_ = 0;  // storage elements per direction: rows of pitch_
-  // Rows start cache-line aligned at x = 0 (first_ elements into the row, with the x = -1
-  // ghost just before) and are pitch_ elements long, so vector loads never split cache lines.
-  std::size_t first_ = 0;
+  // Rows start cache-line aligned at x = 0 and are pitch_ elements long (nx rounded up to whole
+  // lines), so aligned vector loads never split cache lines.
   std::size_t pitch_ = 0;
   std::ptrdiff_t upwind_[d3q19::Q] = {};  // index offset of x + c_i from x (no wrap)
   std::size_t stride_ = 0;  // elements between direction arrays (padded against cache aliasing)

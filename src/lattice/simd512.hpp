@@ -35,6 +35,8 @@ struct Vec<double> {
   static Vec prev(Vec a, Vec b) {
     return _mm512_castsi512_pd(_mm512_maskz_alignr_epi64(0xFF, _mm512_castpd_si512(b.v), _mm512_castpd_si512(a.v), 7));
   }
+  // Lanes of b where m is set, of a elsewhere.
+  static Vec blend(mask m, Vec a, Vec b) { return _mm512_mask_blend_pd(m, a.v, b.v); }
   friend Vec operator+(Vec a, Vec b) { return _mm512_add_pd(a.v, b.v); }
   friend Vec operator-(Vec a, Vec b) { return _mm512_sub_pd(a.v, b.v); }
   friend Vec operator*(Vec a, Vec b) { return _mm512_mul_pd(a.v, b.v); }
@@ -61,6 +63,7 @@ struct Vec<float> {
   static Vec prev(Vec a, Vec b) {
     return _mm512_castsi512_ps(_mm512_maskz_alignr_epi32(0xFFFF, _mm512_castps_si512(b.v), _mm512_castps_si512(a.v), 15));
   }
+  static Vec blend(mask m, Vec a, Vec b) { return _mm512_mask_blend_ps(m, a.v, b.v); }
   friend Vec operator+(Vec a, Vec b) { return _mm512_add_ps(a.v, b.v); }
   friend Vec operator-(Vec a, Vec b) { return _mm512_sub_ps(a.v, b.v); }
   friend Vec operator*(Vec a, Vec b) { return _mm512_mul_ps(a.v, b.v); }
@@ -77,6 +80,12 @@ inline Vec<T>& operator-=(Vec<T>& a, Vec<T> b) { return a = a - b; }
 template <class T>
 inline typename Vec<T>::mask first_lanes(int n) {
   return static_cast<typename Vec<T>::mask>((std::uint32_t(1) << n) - 1u);
+}
+
+// Lane k alone.
+template <class T>
+inline typename Vec<T>::mask lane(int k) {
+  return static_cast<typename Vec<T>::mask>(std::uint32_t(1) << k);
 }
 
 }  // namespace rbcx::lattice::simd

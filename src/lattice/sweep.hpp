@@ -11,7 +11,7 @@ namespace rbcx::lattice {
 template <class T>
 struct SweepArgs {
   T* f = nullptr;              // 19 direction arrays, `stride` elements apart (shifted h = f - w),
-                               // rows of `pitch` elements, ghosts at x = -1 and x = nx
+                               // rows of `pitch` elements from x = 0 (padding after x = nx - 1)
   const T* force = nullptr;    // 3 component arrays, `stride` apart, or null
   const int* row_slot = nullptr;  // per row y + ny z: -1 = force zero there (the unforced
                                   // update), else the row's slot in `velocity`; null = every
@@ -19,7 +19,6 @@ struct SweepArgs {
   T* velocity = nullptr;          // per slot 3 rows of `pitch` (u_x, u_y, u_z from x = 0): the
                                   // velocity each forced cell's collision used, or null
   std::size_t stride = 0;
-  std::size_t first = 0;       // offset of x = 0 within a row (x = -1 is the ghost before it)
   std::size_t pitch = 0;       // elements per row
   int nx = 0, ny = 0, nz = 0;
   bool walls = true;

@@ -3,13 +3,12 @@
 // compute-heavy enough (about 250 flops per cell) that vector width decides whether the step
 // reaches the memory roofline, so both builds exist and sweep_dispatch.cpp picks one.
 //
-// Periodic x without wrapping: every row has a ghost cell at x = -1 and x = nx.
-//  * Even step (local): before relaxing a row, the values that the previous odd step streamed
-//    across the x boundary are taken from the ghosts into the real edge cells; after it, the
-//    edge values the next odd step will stream across are copied into the ghosts.
-//  * Odd step: the vector loop runs over x = 0..nx-1 and reads from / writes to x - 1 and x + 1
-//    freely; the ghosts supply and absorb what crosses the boundary.
-// Both fix-ups touch only the row being relaxed, so rows stay independent between threads.
+// Periodic x at the row's ends: a row holds just its nx cells, and the odd step, the one that
+// streams, takes what crosses x = 0 or x = nx - 1 from the row's other end. Each slot of a row
+// is read and written by one cell only (the AA pattern's in-place property holds with the wrap
+// too: cell x reads and writes element wrap(x - c_ix) of the line it takes population i from),
+// so rows stay independent between threads and the order within a row does not matter.
+
 #include <omp.h>
 
 #include <utility>
@@ -34,17 +33,18 @@ namespace {
 
 inline int wrap(int a, int n) { return a < 0 ? a + n : (a >= n ? a - n : a); }
 
-// Relaxes cells 0 <= x < nx of one row. src/dst: per direction, the (row, x-shift) pointer the
+// Relaxes cells x0 <= x < x1 of one row (no wrap: the caller gives the edge cells pointers
+// of their own). src/dst: per direction, the (row, x-shift) pointer the
 // value comes from / goes to; add_src/add_dst carry Ladd's wall term (only in wall rows).
 // Keep: the velocity each collision used goes to U (3 rows, pitch apart), for the immersed
 // boundary's interpolation, which then does not read the populations again.
 template <class T, Forcing Fm, bool HasForce, bool Wall, bool Keep = false>
-void relax_row(int nx, const T* const* src, T* const* dst, const T* add_src, const T* add_dst, const T* Fx,
+void relax_row(int x0, int x1, const T* const* src, T* const* dst, const T* add_src, const T* add_dst, const T* Fx,
                const T* Fy, const T* Fz, const Rates<T>& r, T* U = nullptr, std::size_t pitch = 0) {
   // Each cell reads and writes only its own 19 elements (the AA pattern's point), so the
   // iterations are independent.
 #pragma GCC ivdep
-  for (int x = 0; x < nx; ++x) {
+  for (int x = x0; x < x1; ++x) {
     T h[Q];
 #pragma GCC unroll 19
     for (int i = 0; i < Q; ++i) h[i] = Wall ? src[i][x] + add_src[i] : src[i][x];
@@ -85,26 +85,41 @@ void relax_row(int nx, const T* const* src, T* const* dst, const T* add_src, con
 // the line a shifted population shares with the next vector is carried over in `carry`, as it
 // was loaded before the store.
 //
-// src_line[i]: where population i of cell x comes from, without its x shift (-c_ix, applied
-// here), aligned at x = 0.
+// The periodic wrap, at the row's two ends only: the first vector takes x = -1 from x = nx - 1
+// (a broadcast, the lane prev() uses), the last one x = nx from x = 0; and of the stores, the
+// first vector's lane 0 of a population moving to -x goes to x = nx - 1, the last vector's lane
+// n - 1 of one moving to +x to x = 0 (single-lane masked stores). The last vector is the row's
+// tail, 1..lanes cells, masked.
+//
+// line[i]: the line population i of cell x is read from (at x - c_ix in the odd step, x in the
+// even one), aligned at x = 0. Population opposite(i) of the same cell is written back to the
+// same element: the AA pattern's in-place property, so one pointer serves loads and stores.
 template <int I, bool Shift, class T>
-[[gnu::always_inline]] inline void start_carry(const T* p, simd::Vec<T>& carry) {
+[[gnu::always_inline]] inline void start_carry(const T* p, int nx, simd::Vec<T>& carry) {
   using V = simd::Vec<T>;
   constexpr int s = Shift ? -c[I][0] : 0;
   if constexpr (s > 0) carry = V::load(p);
-  else if constexpr (s < 0) carry = V::load(p - V::lanes);
+  else if constexpr (s < 0) carry = V(p[nx - 1]);  // x = -1 is x = nx - 1
 }
-template <int I, bool Shift, class T>
-[[gnu::always_inline]] inline simd::Vec<T> load_shifted(const T* p, int x, simd::Vec<T>& carry) {
+template <int I, bool Shift, bool Last, class T>
+[[gnu::always_inline]] inline simd::Vec<T> load_shifted(const T* p, int x, int n, typename simd::Vec<T>::mask m,
+                                                        simd::Vec<T>& carry) {
   using V = simd::Vec<T>;
   constexpr int s = Shift ? -c[I][0] : 0;
   if constexpr (s == 0) {
-    return V::load(p + x);
+    if constexpr (Last) return V::loadu(m, p + x);
+    else return V::load(p + x);
   } else if constexpr (s > 0) {
-    const V ahead = V::load(p + x + V::lanes);
-    const V h = V::next(carry, ahead);
-    carry = ahead;
-    return h;
+    if constexpr (Last) {
+      // Lanes past the row's end are padding; the last cell's neighbour is x = 0 (whose slot
+      // only the last cell writes, at the end of this vector).
+      return V::blend(simd::lane<T>(n - 1), V::next(carry, V(T(0))), V(p[0]));
+    } else {
+      const V ahead = V::load(p + x + V::lanes);
+      const V h = V::next(carry, ahead);
+      carry = ahead;
+      return h;
+    }
   } else {
     const V here = V::load(p + x);
     const V h = V::prev(carry, here);
@@ -112,78 +127,83 @@ template <int I, bool Shift, class T>
     return h;
   }
 }
-// The last, partial vector of a row: n < lanes cells, so a shift by +1 needs nothing from
-// the next line (the ghost at x = nx is in the carried one); lanes at or beyond n are relaxed
-// but not stored.
-template <int I, bool Shift, class T>
-[[gnu::always_inline]] inline simd::Vec<T> load_shifted_tail(const T* p, int x, typename simd::Vec<T>::mask m,
-                                                             const simd::Vec<T>& carry) {
-  using V = simd::Vec<T>;
-  constexpr int s = Shift ? -c[I][0] : 0;
-  if constexpr (s == 0) return V::loadu(m, p + x);
-  else if constexpr (s > 0) return V::next(carry, V(T(0)));
-  else return V::prev(carry, V::load(p + x));
+// Population I of the cells x .. x + n - 1 to line[opposite(I)], shifted by c_Ix in the odd step.
+template <int I, bool Shift, bool First, bool Last, class T>
+[[gnu::always_inline]] inline void store_shifted(const simd::Vec<T>& h, T* q, int x, int n, int nx,
+                                                 typename simd::Vec<T>::mask m) {
+  constexpr int s = Shift ? c[I][0] : 0;
+  using M = typename simd::Vec<T>::mask;
+  if constexpr (s > 0 && Last) {
+    const M last = simd::lane<T>(n - 1);
+    h.storeu(static_cast<M>(m & ~last), q + x + 1);
+    h.storeu(last, q - (n - 1));  // lane n - 1 alone, at x = 0
+  } else if constexpr (s < 0 && First) {
+    const M full = Last ? m : static_cast<M>(~M(0));
+    h.storeu(static_cast<M>(full & ~M(1)), q + x - 1);
+    h.storeu(M(1), q + nx - 1);  // lane 0 alone, at x = nx - 1
+  } else if constexpr (Last) {
+    h.storeu(m, q + x + s);
+  } else {
+    h.storeu(q + x + s);
+  }
 }
 
 // Measured at 128^3, 2 threads, best of three (MLUPS, forced double / float): none 197 / 353,
 // 8 lines 215 / 408, 12 lines 216 / 405, 16 lines 213 / 385.
 constexpr int prefetch_lines = 8;
 
-// In both steps population i is written where population opposite(i) was read from (the AA
-// pattern's in-place property), so the 19 line pointers serve loads and stores alike: half the
-// pointers for the loop to keep.
-template <class T, bool Shift, Forcing Fm, bool HasForce, bool Keep, int... I>
-void relax_row_lines(int nx, T* const* line, const T* Fx, const T* Fy, const T* Fz, const Rates<T>& r, T* U,
-                     std::size_t pitch, std::integer_sequence<int, I...>) {
-  const T* const* src_line = line;
+// One vector of cells x .. x + n - 1 (n = lanes unless Last).
+template <class T, bool Shift, bool First, bool Last, Forcing Fm, bool HasForce, bool Keep, int... I>
+[[gnu::always_inline]] inline void relax_vector(int x, int n, int nx, T* const* line, const T* Fx, const T* Fy,
+                                                const T* Fz, const Rates<simd::Vec<T>>& rv, T* U, std::size_t pitch,
+                                                simd::Vec<T>* carry, std::integer_sequence<int, I...>) {
   using V = simd::Vec<T>;
   constexpr int L = V::lanes;
-  const Rates<V> rv{r.omega_plus, r.omega_minus, r.src_plus, r.src_minus, r.half_omega_plus, r.half_omega_minus};
-  V carry[Q];
-  (start_carry<I, Shift, T>(src_line[I], carry[I]), ...);
-  int x = 0;
-  for (; x + L <= nx; x += L) {
+  const auto m = Last ? simd::first_lanes<T>(n) : static_cast<typename V::mask>(~typename V::mask(0));
+  if constexpr (!Last) {
     // Software prefetch, prefetch_lines ahead in every stream: the collision's few hundred
     // instructions per vector fill the core's window, so its loads would otherwise start late.
     // (Past the row's end it fetches the start of the next row, this thread's next.)
-    (_mm_prefetch(reinterpret_cast<const char*>(src_line[I] + x + prefetch_lines * L), _MM_HINT_T0), ...);
+    (_mm_prefetch(reinterpret_cast<const char*>(line[I] + x + prefetch_lines * L), _MM_HINT_T0), ...);
     if constexpr (HasForce) {
       _mm_prefetch(reinterpret_cast<const char*>(Fx + x + prefetch_lines * L), _MM_HINT_T0);
       _mm_prefetch(reinterpret_cast<const char*>(Fy + x + prefetch_lines * L), _MM_HINT_T0);
       _mm_prefetch(reinterpret_cast<const char*>(Fz + x + prefetch_lines * L), _MM_HINT_T0);
     }
-    V h[Q] = {load_shifted<I, Shift, T>(src_line[I], x, carry[I])...};
-    V fx(T(0)), fy(T(0)), fz(T(0));
-    if constexpr (HasForce) {
-      fx = V::loadu(Fx + x);
-      fy = V::loadu(Fy + x);
-      fz = V::loadu(Fz + x);
-    }
-    const auto u = collide<V, Fm, HasForce>(h, fx, fy, fz, rv);
-    if constexpr (Keep) {
-      u.x.storeu(U + x);
-      u.y.storeu(U + pitch + x);
-      u.z.storeu(U + 2 * pitch + x);
-    }
-    (h[I].storeu(line[opposite(I)] + x + (Shift ? c[I][0] : 0)), ...);
   }
-  if (x < nx) {
-    const auto m = simd::first_lanes<T>(nx - x);
-    V h[Q] = {load_shifted_tail<I, Shift, T>(src_line[I], x, m, carry[I])...};
-    V fx(T(0)), fy(T(0)), fz(T(0));
-    if constexpr (HasForce) {
-      fx = V::loadu(m, Fx + x);
-      fy = V::loadu(m, Fy + x);
-      fz = V::loadu(m, Fz + x);
-    }
-    const auto u = collide<V, Fm, HasForce>(h, fx, fy, fz, rv);
-    if constexpr (Keep) {
-      u.x.storeu(m, U + x);
-      u.y.storeu(m, U + pitch + x);
-      u.z.storeu(m, U + 2 * pitch + x);
-    }
-    (h[I].storeu(m, line[opposite(I)] + x + (Shift ? c[I][0] : 0)), ...);
+  V h[Q] = {load_shifted<I, Shift, Last, T>(line[I], x, n, m, carry[I])...};
+  V fx(T(0)), fy(T(0)), fz(T(0));
+  if constexpr (HasForce) {
+    fx = Last ? V::loadu(m, Fx + x) : V::loadu(Fx + x);
+    fy = Last ? V::loadu(m, Fy + x) : V::loadu(Fy + x);
+    fz = Last ? V::loadu(m, Fz + x) : V::loadu(Fz + x);
   }
+  const auto u = collide<V, Fm, HasForce>(h, fx, fy, fz, rv);
+  if constexpr (Keep) {
+    u.x.storeu(m, U + x);
+    u.y.storeu(m, U + pitch + x);
+    u.z.storeu(m, U + 2 * pitch + x);
+  }
+  (store_shifted<I, Shift, First, Last, T>(h[I], line[opposite(I)], x, n, nx, m), ...);
+}
+
+template <class T, bool Shift, Forcing Fm, bool HasForce, bool Keep, int... I>
+void relax_row_lines(int nx, T* const* line, const T* Fx, const T* Fy, const T* Fz, const Rates<T>& r, T* U,
+                     std::size_t pitch, std::integer_sequence<int, I...> dirs) {
+  using V = simd::Vec<T>;
+  constexpr int L = V::lanes;
+  const Rates<V> rv{r.omega_plus, r.omega_minus, r.src_plus, r.src_minus, r.half_omega_plus, r.half_omega_minus};
+  V carry[Q];
+  (start_carry<I, Shift, T>(line[I], nx, carry[I]), ...);
+  if (nx <= L) {
+    relax_vector<T, Shift, true, true, Fm, HasForce, Keep>(0, nx, nx, line, Fx, Fy, Fz, rv, U, pitch, carry, dirs);
+    return;
+  }
+  relax_vector<T, Shift, true, false, Fm, HasForce, Keep>(0, L, nx, line, Fx, Fy, Fz, rv, U, pitch, carry, dirs);
+  int x = L;
+  for (; x + L < nx; x += L)
+    relax_vector<T, Shift, false, false, Fm, HasForce, Keep>(x, L, nx, line, Fx, Fy, Fz, rv, U, pitch, carry, dirs);
+  relax_vector<T, Shift, false, true, Fm, HasForce, Keep>(x, nx - x, nx, line, Fx, Fy, Fz, rv, U, pitch, carry, dirs);
 }
 #endif
 
@@ -193,10 +213,10 @@ void sweep_impl(const SweepArgs<T>& a) {
   const int rows = ny * nz;
   T* const base = a.f;
   const std::size_t stride = a.stride;
-  // Offset of cell x = 0 of row (y, z); x = -1 is one before it.
-  const std::size_t first = a.first, pitch = a.pitch;
-  auto row_of = [ny, first, pitch](int yy, int zz) {
-    return pitch * (static_cast<std::size_t>(yy) + static_cast<std::size_t>(ny) * zz) + first;
+  // Offset of cell x = 0 of row (y, z).
+  const std::size_t pitch = a.pitch;
+  auto row_of = [ny, pitch](int yy, int zz) {
+    return pitch * (static_cast<std::size_t>(yy) + static_cast<std::size_t>(ny) * zz);
   };
   auto arr = [base, stride](int i) { return base + static_cast<std::size_t>(i) * stride; };
 
@@ -213,16 +233,20 @@ void sweep_impl(const SweepArgs<T>& a) {
     const T* src[Q];
     T* dst[Q];
     T add_src[Q], add_dst[Q];
+    int sx[Q], dx[Q];  // the x shift in src[i] and dst[i] (0 where a wall bounce stays put)
     bool wall_row = false;
     const bool plain = y > 0 && y < ny - 1 && z > 0 && z < nz - 1;
     if (!Odd || plain) {
 #pragma GCC unroll 19
       for (int i = 0; i < Q; ++i) {
         if constexpr (Odd) {
+          sx[i] = -c[i][0];
+          dx[i] = c[i][0];
           src[i] = arr(opposite(i)) + here - row_step[i] - c[i][0];
           dst[i] = arr(i) + here + row_step[i] + c[i][0];
         } else {
           // Even step: own slots in, opposite slots out.
+          sx[i] = dx[i] = 0;
           src[i] = arr(i) + here;
           dst[i] = arr(opposite(i)) + here;
         }
@@ -236,10 +260,12 @@ void sweep_impl(const SweepArgs<T>& a) {
         const int ys = y - cy;
         if (a.walls && (ys < 0 || ys >= ny)) {
           const double uw = ys < 0 ? -a.wall_speed : a.wall_speed;
+          sx[i] = 0;
           src[i] = arr(i) + here;
           add_src[i] = T(6.0 * w[i] * cx * uw);
           wall_row = true;
         } else {
+          sx[i] = -cx;
           src[i] = arr(opposite(i)) + row_of(wrap(ys, ny), wrap(z - cz, nz)) - cx;
         }
         // Post-collision population i goes to x + c_i, slot i, or bounces back into this
@@ -247,24 +273,14 @@ void sweep_impl(const SweepArgs<T>& a) {
         const int yd = y + cy;
         if (a.walls && (yd < 0 || yd >= ny)) {
           const double uw = yd < 0 ? -a.wall_speed : a.wall_speed;
+          dx[i] = 0;
           dst[i] = arr(opposite(i)) + here;
           add_dst[i] = T(-6.0 * w[i] * cx * uw);
           wall_row = true;
         } else {
+          dx[i] = cx;
           dst[i] = arr(i) + row_of(wrap(yd, ny), wrap(z + cz, nz)) + cx;
         }
-      }
-    }
-    if constexpr (!Odd) {
-      // Take in what the last odd step streamed across x (into the ghosts); a slot refilled
-      // by a wall bounce was written straight into the real cell.
-#pragma GCC unroll 19
-      for (int i = 1; i < Q; ++i) {
-        const int ys = y - c[i][1];
-        if (a.walls && (ys < 0 || ys >= ny)) continue;
-        T* p = arr(i) + here;
-        if (c[i][0] == 1) p[0] = p[nx];
-        if (c[i][0] == -1) p[nx - 1] = p[-1];
       }
     }
     const T* Fx = nullptr;
@@ -293,31 +309,41 @@ void sweep_impl(const SweepArgs<T>& a) {
         relax_row_lines<T, Odd, Fm, HasForce, true>(nx, line, Fx, Fy, Fz, a.rates, U, pitch, dirs);
       else
         relax_row_lines<T, Odd, Fm, HasForce, false>(nx, line, Fx, Fy, Fz, a.rates, nullptr, 0, dirs);
-    } else
-#endif
-    if (HasForce && slot < 0) {
-      if (wall_row)
-        relax_row<T, Fm, false, true>(nx, src, dst, add_src, add_dst, nullptr, nullptr, nullptr, a.rates);
-      else
-        relax_row<T, Fm, false, false>(nx, src, dst, add_src, add_dst, nullptr, nullptr, nullptr, a.rates);
-    } else if (U) {
-      if (wall_row)
-        relax_row<T, Fm, HasForce, true, true>(nx, src, dst, add_src, add_dst, Fx, Fy, Fz, a.rates, U, pitch);
-      else
-        relax_row<T, Fm, HasForce, false, true>(nx, src, dst, add_src, add_dst, Fx, Fy, Fz, a.rates, U, pitch);
-    } else if (wall_row) {
-      relax_row<T, Fm, HasForce, true>(nx, src, dst, add_src, add_dst, Fx, Fy, Fz, a.rates);
-    } else {
-      relax_row<T, Fm, HasForce, false>(nx, src, dst, add_src, add_dst, Fx, Fy, Fz, a.rates);
+      continue;
     }
+#endif
+    auto relax = [&](int x0, int x1, const T* const* s, T* const* d) {
+      if (HasForce && slot < 0) {
+        if (wall_row)
+          relax_row<T, Fm, false, true>(x0, x1, s, d, add_src, add_dst, nullptr, nullptr, nullptr, a.rates);
+        else
+          relax_row<T, Fm, false, false>(x0, x1, s, d, add_src, add_dst, nullptr, nullptr, nullptr, a.rates);
+      } else if (U) {
+        if (wall_row)
+          relax_row<T, Fm, HasForce, true, true>(x0, x1, s, d, add_src, add_dst, Fx, Fy, Fz, a.rates, U, pitch);
+        else
+          relax_row<T, Fm, HasForce, false, true>(x0, x1, s, d, add_src, add_dst, Fx, Fy, Fz, a.rates, U, pitch);
+      } else if (wall_row) {
+        relax_row<T, Fm, HasForce, true>(x0, x1, s, d, add_src, add_dst, Fx, Fy, Fz, a.rates);
+      } else {
+        relax_row<T, Fm, HasForce, false>(x0, x1, s, d, add_src, add_dst, Fx, Fy, Fz, a.rates);
+      }
+    };
     if constexpr (!Odd) {
-      // Give out what the next odd step will stream across x: slot j of the edge cell that an
-      // upwind neighbour beyond the boundary reads.
-#pragma GCC unroll 19
-      for (int j = 1; j < Q; ++j) {
-        T* p = arr(j) + here;
-        if (c[j][0] == -1) p[-1] = p[nx - 1];
-        if (c[j][0] == 1) p[nx] = p[0];
+      relax(0, nx, src, dst);
+    } else {
+      // The cells between the ends need no wrap; each end cell gets pointers whose x shift is
+      // taken modulo nx.
+      if (nx > 2) relax(1, nx - 1, src, dst);
+      for (int e : {0, nx - 1}) {
+        const T* se[Q];
+        T* de[Q];
+        for (int i = 0; i < Q; ++i) {
+          se[i] = src[i] + (wrap(e + sx[i], nx) - (e + sx[i]));
+          de[i] = dst[i] + (wrap(e + dx[i], nx) - (e + dx[i]));
+        }
+        relax(e, e + 1, se, de);
+        if (nx == 1) break;
       }
     }
   }

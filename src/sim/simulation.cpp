@@ -233,7 +233,7 @@ void Simulation::restore(const State& s) {
         // Single-precision populations went into the checkpoint as doubles: exactly back.
         using T = typename std::decay_t<decltype(l)>::value_type;
         const std::vector<T> raw(s.populations.begin(), s.populations.end());
-        l.restore_state(raw.data(), raw.size(), s.steps);
+        l.restore_state(raw.data(), raw.size(), s.steps, s.population_layout);
       },
       lat_);
   X_ = s.X;

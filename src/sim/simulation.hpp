@@ -78,6 +78,7 @@ struct State {
   double t_star = 0;
   membrane::Points X;
   std::vector<double> populations;
+  int population_layout = lattice::Lattice<double>::state_layout;  // see Lattice::restore_state
 };
 
 // Wall-clock seconds spent in each part of the step, summed since construction: the stages

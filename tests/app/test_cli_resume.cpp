@@ -10,6 +10,9 @@
 
 #include <unistd.h>
 
+#include <fstream>
+
+#include "io/checkpoint.hpp"
 #include "io/results_reader.hpp"
 
 using ::testing::HasSubstr;
@@ -54,5 +57,56 @@ TEST(Resume, MissingOrForeignCheckpointIsAClearError) {
   EXPECT_THAT(r.out, HasSubstr("no checkpoint here"));
   r = cli_test::rbcx("run --resume " + dir.string() + " --out elsewhere");
   EXPECT_EQ(r.code, 1);  // the checkpoint is checked first
+  fs::remove_all(dir);
+}
+
+// Checkpoints from before issue 19's lattice layout (ghost cells at both ends of every row;
+// tests/data/legacy_checkpoint, written by rbcx 944ced2 with the AVX2 kernel on one thread:
+// capsule_skalak_G0.01 at mesh level 2, resolution 2, box 5, to t* = 0.3, stopped with --until).
+// In double at step 32, where the values streamed across x still sat in the ghosts; in single at
+// step 25, after an even step. Resumed, each gives what an uninterrupted run of today's layout
+// gives, bit for bit: the conversion loses nothing, and the kernel does the same arithmetic.
+TEST(Resume, ACheckpointOfTheOldLatticeLayoutContinuesTheSameRun) {
+  const fs::path dir = fs::temp_directory_path() / ("rbcx_resume_legacy_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  const std::string env = "env OMP_NUM_THREADS=1 RBCX_ISA=avx2 ";
+  for (const char* precision : {"double", "single"}) {
+    const fs::path part = dir / precision;
+    fs::create_directories(dir);
+    fs::copy(fs::path(RBCX_SOURCE_DIR) / "tests/data/legacy_checkpoint" / precision, part,
+             fs::copy_options::recursive);
+    const rbcx::io::Checkpoint old = rbcx::io::read_checkpoint((part / "checkpoint.h5").string());
+    EXPECT_EQ(old.population_layout, 1);
+    const fs::path scene_file = dir / (std::string(precision) + ".toml");
+    std::ofstream(scene_file) << old.scene_toml;
+    Result r = cli_test::shell(env + RBCX_BINARY + " run " + scene_file.string() + " --out " +
+                               (dir / (std::string("whole_") + precision)).string());
+    ASSERT_EQ(r.code, 0) << r.out;
+    r = cli_test::shell(env + RBCX_BINARY + " run --resume " + part.string());
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_THAT(r.out, HasSubstr("resuming at t*"));
+    const std::string whole = (dir / (std::string("whole_") + precision) / "results.h5").string();
+    const std::string resumed = (part / "results.h5").string();
+    const rbcx::io::ResultsReader a(whole), b(resumed);
+    for (const char* s : {"t_star", "D_xy", "theta_deg", "marker_angle_deg", "volume_rel", "area_rel", "energy_elastic",
+                          "min_angle_deg"})
+      EXPECT_EQ(a.series(s), b.series(s)) << s << ", " << precision;
+    // The mass: from the resume on bit for bit; before it, as the old build summed it (it added
+    // the ghosts' float difference, rounded in float: a few 1e-12 of the mass).
+    const std::vector<double> ma = a.series("lattice_mass"), mb = b.series("lattice_mass");
+    ASSERT_EQ(ma.size(), mb.size());
+    for (std::size_t k = 0; k < ma.size(); ++k) {
+      if (static_cast<long>(k) >= old.samples) EXPECT_EQ(ma[k], mb[k]) << "sample " << k << ", " << precision;
+      else EXPECT_NEAR(ma[k], mb[k], 1e-11 * ma[k]) << "sample " << k << ", " << precision;
+    }
+    ASSERT_EQ(a.snapshot_times(), b.snapshot_times());
+    for (std::size_t k = 0; k < a.snapshot_times().size(); ++k) {
+      EXPECT_EQ(a.positions(k), b.positions(k)) << "snapshot " << k << ", " << precision;
+      EXPECT_EQ(a.slice(k), b.slice(k)) << "slice " << k << ", " << precision;
+    }
+    EXPECT_EQ(a.text_attribute("regime"), b.text_attribute("regime"));
+    // The checkpoint it leaves is in today's layout.
+    EXPECT_EQ(rbcx::io::read_checkpoint((part / "checkpoint.h5").string()).population_layout, 2);
+  }
   fs::remove_all(dir);
 }

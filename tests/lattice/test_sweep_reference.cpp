@@ -131,11 +131,11 @@ Params box(int nx) {
 
 }  // namespace
 
-// Row lengths below, at and above one vector (8 doubles, 16 floats) and with tails of every
-// kind; the force in every row, and in a block of rows only (the rest take the unforced
+// Row lengths below, at and above one vector (8 doubles, 16 floats), whole vectors and tails of
+// every kind, and rows of one and two cells (both ends of the periodic x wrap in one vector); the force in every row, and in a block of rows only (the rest take the unforced
 // update, and the forced ones keep their velocity).
 TEST(LatticeSweep, MatchesThePlainStepInDouble) {
-  for (int nx : {3, 8, 13, 16, 29})
+  for (int nx : {1, 2, 3, 8, 13, 16, 24, 29})
     for (bool some_rows : {false, true})
       for (Forcing fm : {Forcing::guo, Forcing::luo}) {
         Params p = box(nx);
@@ -147,7 +147,7 @@ TEST(LatticeSweep, MatchesThePlainStepInDouble) {
 }
 
 TEST(LatticeSweep, MatchesThePlainStepInFloat) {
-  for (int nx : {5, 16, 21, 40})
+  for (int nx : {1, 5, 16, 21, 32, 40})
     for (bool some_rows : {false, true}) {
       Params p = box(nx);
       // Stored as f - w in float: each step rounds at ~6e-8 of the deviations (<= 0.1 here).
