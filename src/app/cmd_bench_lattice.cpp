@@ -25,8 +25,9 @@ const char* lattice_usage =
     "--no-force, where the reference has no read streams either); the reference's best of\n"
     "no software prefetch and prefetch 4 and 8 lines ahead. The STREAM triad is shown\n"
     "beside it, counted as 24 B (STREAM) and 32 B (with write-allocate) per element. JSON\n"
-    "traffic_fraction counts the kernel's whole rows (ghost-cell lines included) as the\n"
-    "reference counts its own: roofline_fraction x row_pitch_per_cells.\n";
+    "traffic_fraction counts the kernel's whole rows (the padding lines of rows whose nx is not\n"
+    "a multiple of a cache line included) as the reference counts its own: roofline_fraction x\n"
+    "row_pitch_per_cells (1 where nx fills whole lines, as at 64 and 128).\n";
 
 }  // namespace
 

@@ -31,10 +31,10 @@ struct LatticeBenchResult {
   InPlaceResult in_place;
   double roofline_fraction = 0.0;  // bandwidth / in_place.bytes_per_second (best against best)
   double roofline_fraction_mean = 0.0;  // from mlups_mean, against the same reference
-  // The lines the sweep really moves per row: the whole row pitch (the ghost cells at x = -1
-  // and x = nx sit in lines of their own, and each step touches them), over the nx cells it is
-  // credited for. traffic_fraction = roofline_fraction x row_pitch_per_cells: the kernel's
-  // physical traffic over the same reference (which counts whole rows too).
+  // The lines the sweep really moves per row: the whole row pitch (nx rounded up to whole cache
+  // lines; 1 x where nx fills them), over the nx cells it is credited for. traffic_fraction =
+  // roofline_fraction x row_pitch_per_cells: the kernel's physical traffic over the same
+  // reference (which counts whole rows too).
   double row_pitch_per_cells = 1.0;
   double traffic_fraction = 0.0;
   // The triad next to it (measured by the caller), for comparison only: STREAM's 24 B count and

@@ -30,7 +30,7 @@ struct InPlaceResult {
   int streams;                 // arrays updated side by side (19)
   int read_streams;            // arrays only read beside them (3 with a force field, else 0)
   int prefetch_lines;          // the fastest variant's software prefetch distance (0: none)
-  std::size_t elements;        // per array: the lattice's stride, ghosts and padding included
+  std::size_t elements;        // per array: the lattice's stride, padding included
   std::size_t row;             // elements per row (the lattice's row pitch)
   std::size_t rows;            // rows per array (ny nz)
   std::size_t element_bytes;   // 8 (double) or 4 (float)

@@ -176,14 +176,14 @@ TEST(Cli, BenchLatticeJsonCarriesTheNamedFields) {
       EXPECT_GT(mean, 0.0);
       EXPECT_GE(best, mean);
       // The reference's pattern is the row's: its element size is the precision's, its arrays the
-      // lattice's (16^3 with a ghost cell at each end of every x-row, padded to cache lines).
+      // lattice's (16^3, x-rows of whole cache lines: 16 cells and nothing else).
       const double element = std::string(precision) == "float" ? 4.0 : 8.0;
       EXPECT_EQ(number("in_place_element_bytes"), element);
       EXPECT_THAT(r.out, HasSubstr(force ? "\"force_field\": true" : "\"force_field\": false"));
       EXPECT_EQ(number("in_place_read_streams"), force ? 3.0 : 0.0);
       EXPECT_EQ(number("roofline_bytes"), (2 * 19 + (force ? 3 : 0)) * element);
       EXPECT_EQ(number("roofline_bytes"), number("bytes_per_update"));
-      EXPECT_GE(number("in_place_row"), 18.0);
+      EXPECT_EQ(number("in_place_row"), 16.0);
       EXPECT_EQ(number("in_place_rows"), 16.0 * 16);
       EXPECT_GE(number("in_place_elements"), number("in_place_row") * number("in_place_rows"));
       EXPECT_NEAR(number("roofline_fraction"), number("bandwidth_gbs") / number("in_place_gbs"),
