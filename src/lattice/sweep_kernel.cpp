@@ -69,21 +69,14 @@ void relax_row(int x0, int x1, const T* const* src, T* const* dst, const T* add_
 // Rows in whole cache lines, with explicit 512-bit vectors (simd512.hpp) through the same
 // collide(): every row of the even step, and the odd step's rows away from the walls (the
 // rest, 2 rows in ny, take relax_row above). In the odd step ten of the 19 populations come
-// from the cell before or after along x; loaded as they lie, a vector load of them straddles
-// two cache lines, and on this machine those loads cost the odd step a quarter of its speed
-// (measured: the same sweep with x-aligned sources ran at the even step's rate; unaligned
-// stores cost little). Here every load is of one aligned line, and a lane shift (valign) makes
-// the values one cell on or back (Shift; the even step has none).
+// from the cell before or after along x, and go to the cell after or before: their loads and
+// stores are one element off the line (measured against the ghost-cell layout's aligned loads
+// with the neighbouring line carried in a register and a lane shift: the plain unaligned load
+// is as fast or faster, 128^3, double and float).
 //
-// In place, this stays exact: a population's slot is read by one cell and written by the one
-// it streams to; the extra lanes an aligned line brings in belong to cells of this row (read
-// before the row writes them, or not used), and beyond x = nx they are the row's padding.
-//
-// Nor may a line be loaded again right after the row stored into part of it: a load that
-// overlaps an earlier, unaligned store only partly cannot be forwarded from the store and waits
-// until the store is written (measured: that cost the double sweep at 2 threads a fifth). So
-// the line a shifted population shares with the next vector is carried over in `carry`, as it
-// was loaded before the store.
+// In place, this stays exact: a slot is read and written by one cell only, and no load
+// overlaps a store of the vector before (whose elements end just short of it), so no load
+// waits on a store it cannot be forwarded from.
 //
 // The periodic wrap, at the row's two ends only: the first vector takes x = -1 from x = nx - 1
 // (a broadcast, the lane prev() uses), the last one x = nx from x = 0; and of the stores, the
@@ -94,37 +87,24 @@ void relax_row(int x0, int x1, const T* const* src, T* const* dst, const T* add_
 // line[i]: the line population i of cell x is read from (at x - c_ix in the odd step, x in the
 // even one), aligned at x = 0. Population opposite(i) of the same cell is written back to the
 // same element: the AA pattern's in-place property, so one pointer serves loads and stores.
-template <int I, bool Shift, class T>
-[[gnu::always_inline]] inline void start_carry(const T* p, int nx, simd::Vec<T>& carry) {
-  using V = simd::Vec<T>;
-  constexpr int s = Shift ? -c[I][0] : 0;
-  if constexpr (s > 0) carry = V::load(p);
-  else if constexpr (s < 0) carry = V(p[nx - 1]);  // x = -1 is x = nx - 1
-}
-template <int I, bool Shift, bool Last, class T>
-[[gnu::always_inline]] inline simd::Vec<T> load_shifted(const T* p, int x, int n, typename simd::Vec<T>::mask m,
-                                                        simd::Vec<T>& carry) {
+template <int I, bool Shift, bool First, bool Last, class T>
+[[gnu::always_inline]] inline simd::Vec<T> load_shifted(const T* p, int x, int n, int nx,
+                                                        typename simd::Vec<T>::mask m) {
   using V = simd::Vec<T>;
   constexpr int s = Shift ? -c[I][0] : 0;
   if constexpr (s == 0) {
     if constexpr (Last) return V::loadu(m, p + x);
     else return V::load(p + x);
   } else if constexpr (s > 0) {
-    if constexpr (Last) {
-      // Lanes past the row's end are padding; the last cell's neighbour is x = 0 (whose slot
-      // only the last cell writes, at the end of this vector).
-      return V::blend(simd::lane<T>(n - 1), V::next(carry, V(T(0))), V(p[0]));
-    } else {
-      const V ahead = V::load(p + x + V::lanes);
-      const V h = V::next(carry, ahead);
-      carry = ahead;
-      return h;
-    }
+    // Cells x .. x + n - 1 read elements x + 1 .. x + n; past the row's end that is x = 0
+    // (whose slot only the last cell writes, at the end of this vector).
+    if constexpr (Last) return V::blend(simd::lane<T>(n - 1), V::loadu(simd::first_lanes<T>(n - 1), p + x + 1), V(p[0]));
+    else return V::loadu(p + x + 1);
   } else {
-    const V here = V::load(p + x);
-    const V h = V::prev(carry, here);
-    carry = here;
-    return h;
+    // Elements x - 1 .. x + n - 2; before the row's start that is x = nx - 1.
+    if constexpr (First) return V::prev(V(p[nx - 1]), Last ? V::loadu(m, p) : V::load(p));
+    else if constexpr (Last) return V::loadu(m, p + x - 1);
+    else return V::loadu(p + x - 1);
   }
 }
 // Population I of the cells x .. x + n - 1 to line[opposite(I)], shifted by c_Ix in the odd step.
@@ -156,7 +136,7 @@ constexpr int prefetch_lines = 8;
 template <class T, bool Shift, bool First, bool Last, Forcing Fm, bool HasForce, bool Keep, int... I>
 [[gnu::always_inline]] inline void relax_vector(int x, int n, int nx, T* const* line, const T* Fx, const T* Fy,
                                                 const T* Fz, const Rates<simd::Vec<T>>& rv, T* U, std::size_t pitch,
-                                                simd::Vec<T>* carry, std::integer_sequence<int, I...>) {
+                                                std::integer_sequence<int, I...>) {
   using V = simd::Vec<T>;
   constexpr int L = V::lanes;
   const auto m = Last ? simd::first_lanes<T>(n) : static_cast<typename V::mask>(~typename V::mask(0));
@@ -171,7 +151,7 @@ template <class T, bool Shift, bool First, bool Last, Forcing Fm, bool HasForce,
       _mm_prefetch(reinterpret_cast<const char*>(Fz + x + prefetch_lines * L), _MM_HINT_T0);
     }
   }
-  V h[Q] = {load_shifted<I, Shift, Last, T>(line[I], x, n, m, carry[I])...};
+  V h[Q] = {load_shifted<I, Shift, First, Last, T>(line[I], x, n, nx, m)...};
   V fx(T(0)), fy(T(0)), fz(T(0));
   if constexpr (HasForce) {
     fx = Last ? V::loadu(m, Fx + x) : V::loadu(Fx + x);
@@ -193,17 +173,22 @@ void relax_row_lines(int nx, T* const* line, const T* Fx, const T* Fy, const T* 
   using V = simd::Vec<T>;
   constexpr int L = V::lanes;
   const Rates<V> rv{r.omega_plus, r.omega_minus, r.src_plus, r.src_minus, r.half_omega_plus, r.half_omega_minus};
-  V carry[Q];
-  (start_carry<I, Shift, T>(line[I], nx, carry[I]), ...);
   if (nx <= L) {
-    relax_vector<T, Shift, true, true, Fm, HasForce, Keep>(0, nx, nx, line, Fx, Fy, Fz, rv, U, pitch, carry, dirs);
+    relax_vector<T, Shift, true, true, Fm, HasForce, Keep>(0, nx, nx, line, Fx, Fy, Fz, rv, U, pitch, dirs);
     return;
   }
-  relax_vector<T, Shift, true, false, Fm, HasForce, Keep>(0, L, nx, line, Fx, Fy, Fz, rv, U, pitch, carry, dirs);
+  // In the odd step the first vector goes last: it reads x = nx - 1, whose line at the row's
+  // start lies beyond the prefetch (in a long row), a cache miss per stream and row (measured,
+  // 128^3 double: the odd step 255 -> 290 MLUPS, where it had been 10% behind the ghost-cell
+  // layout's; float, whose 128-cell row is 8 lines, 2% slower either way). The first vector's
+  // elements are its own (each slot has one cell), so the order does not change the result.
+  // The even step has no wrap: plain order.
+  if constexpr (!Shift) relax_vector<T, Shift, true, false, Fm, HasForce, Keep>(0, L, nx, line, Fx, Fy, Fz, rv, U, pitch, dirs);
   int x = L;
   for (; x + L < nx; x += L)
-    relax_vector<T, Shift, false, false, Fm, HasForce, Keep>(x, L, nx, line, Fx, Fy, Fz, rv, U, pitch, carry, dirs);
-  relax_vector<T, Shift, false, true, Fm, HasForce, Keep>(x, nx - x, nx, line, Fx, Fy, Fz, rv, U, pitch, carry, dirs);
+    relax_vector<T, Shift, false, false, Fm, HasForce, Keep>(x, L, nx, line, Fx, Fy, Fz, rv, U, pitch, dirs);
+  relax_vector<T, Shift, false, true, Fm, HasForce, Keep>(x, nx - x, nx, line, Fx, Fy, Fz, rv, U, pitch, dirs);
+  if constexpr (Shift) relax_vector<T, Shift, true, false, Fm, HasForce, Keep>(0, L, nx, line, Fx, Fy, Fz, rv, U, pitch, dirs);
 }
 #endif
 
