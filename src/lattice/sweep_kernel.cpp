@@ -167,6 +167,15 @@ template <class T, bool Shift, bool First, bool Last, Forcing Fm, bool HasForce,
   (store_shifted<I, Shift, First, Last, T>(h[I], line[opposite(I)], x, n, nx, m), ...);
 }
 
+// The row's first and last vectors, once per row: out of line, so the row's code stays one copy
+// of the collision (compile time, and the loop's own code).
+template <class T, bool Shift, bool First, bool Last, Forcing Fm, bool HasForce, bool Keep, int... I>
+[[gnu::noinline]] void relax_edge_vector(int x, int n, int nx, T* const* line, const T* Fx, const T* Fy, const T* Fz,
+                                         const Rates<simd::Vec<T>>& rv, T* U, std::size_t pitch,
+                                         std::integer_sequence<int, I...> dirs) {
+  relax_vector<T, Shift, First, Last, Fm, HasForce, Keep>(x, n, nx, line, Fx, Fy, Fz, rv, U, pitch, dirs);
+}
+
 template <class T, bool Shift, Forcing Fm, bool HasForce, bool Keep, int... I>
 void relax_row_lines(int nx, T* const* line, const T* Fx, const T* Fy, const T* Fz, const Rates<T>& r, T* U,
                      std::size_t pitch, std::integer_sequence<int, I...> dirs) {
@@ -174,7 +183,7 @@ void relax_row_lines(int nx, T* const* line, const T* Fx, const T* Fy, const T* 
   constexpr int L = V::lanes;
   const Rates<V> rv{r.omega_plus, r.omega_minus, r.src_plus, r.src_minus, r.half_omega_plus, r.half_omega_minus};
   if (nx <= L) {
-    relax_vector<T, Shift, true, true, Fm, HasForce, Keep>(0, nx, nx, line, Fx, Fy, Fz, rv, U, pitch, dirs);
+    relax_edge_vector<T, Shift, true, true, Fm, HasForce, Keep>(0, nx, nx, line, Fx, Fy, Fz, rv, U, pitch, dirs);
     return;
   }
   // In the odd step the first vector goes last: it reads x = nx - 1, whose line at the row's
@@ -183,12 +192,12 @@ void relax_row_lines(int nx, T* const* line, const T* Fx, const T* Fy, const T* 
   // layout's; float, whose 128-cell row is 8 lines, 2% slower either way). The first vector's
   // elements are its own (each slot has one cell), so the order does not change the result.
   // The even step has no wrap: plain order.
-  if constexpr (!Shift) relax_vector<T, Shift, true, false, Fm, HasForce, Keep>(0, L, nx, line, Fx, Fy, Fz, rv, U, pitch, dirs);
+  if constexpr (!Shift) relax_edge_vector<T, Shift, true, false, Fm, HasForce, Keep>(0, L, nx, line, Fx, Fy, Fz, rv, U, pitch, dirs);
   int x = L;
   for (; x + L < nx; x += L)
     relax_vector<T, Shift, false, false, Fm, HasForce, Keep>(x, L, nx, line, Fx, Fy, Fz, rv, U, pitch, dirs);
-  relax_vector<T, Shift, false, true, Fm, HasForce, Keep>(x, nx - x, nx, line, Fx, Fy, Fz, rv, U, pitch, dirs);
-  if constexpr (Shift) relax_vector<T, Shift, true, false, Fm, HasForce, Keep>(0, L, nx, line, Fx, Fy, Fz, rv, U, pitch, dirs);
+  relax_edge_vector<T, Shift, false, true, Fm, HasForce, Keep>(x, nx - x, nx, line, Fx, Fy, Fz, rv, U, pitch, dirs);
+  if constexpr (Shift) relax_edge_vector<T, Shift, true, false, Fm, HasForce, Keep>(0, L, nx, line, Fx, Fy, Fz, rv, U, pitch, dirs);
 }
 #endif
 
