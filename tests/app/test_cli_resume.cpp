@@ -70,12 +70,12 @@ TEST(Resume, MissingOrForeignCheckpointIsAClearError) {
 // gives, bit for bit: the conversion loses nothing, and the kernel does the same arithmetic.
 // Bit for bit only from the build that wrote them (Release, GCC's -O3): a sanitizer build
 // (RelWithDebInfo, -O2) rounds the membrane's sums differently from its first sample on, so
-// there the series agree to 1e-9 of their scale, which a lost or misplaced population still fails
-// (the conversion with the ghosts ignored is off by far more).
+// there the series agree to 1e-9 of their scale in double (which the conversion with the ghosts
+// ignored fails by far) and 1e-6 in single, whose populations round at 6e-8.
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr double same_build_tolerance = 0.0;
+constexpr bool same_build = false;
 #else
-constexpr double same_build_tolerance = 0.0;
+constexpr bool same_build = true;
 #endif
 
 template <class V>
@@ -95,6 +95,7 @@ TEST(Resume, ACheckpointOfTheOldLatticeLayoutContinuesTheSameRun) {
   fs::remove_all(dir);
   const std::string env = "env OMP_NUM_THREADS=1 RBCX_ISA=avx2 ";
   for (const char* precision : {"double", "single"}) {
+    const double same_build_tolerance = same_build ? 0.0 : (std::string(precision) == "double" ? 1e-9 : 1e-6);
     const fs::path part = dir / precision;
     fs::create_directories(dir);
     fs::copy(fs::path(RBCX_SOURCE_DIR) / "tests/data/legacy_checkpoint" / precision, part,
@@ -116,13 +117,14 @@ TEST(Resume, ACheckpointOfTheOldLatticeLayoutContinuesTheSameRun) {
                           "min_angle_deg"})
       expect_same(a.series(s), b.series(s), same_build_tolerance, std::string(s) + ", " + precision);
     // The mass: from the resume on bit for bit; before it, as the old build summed it (it added
-    // the ghosts' float difference, rounded in float: a few 1e-12 of the mass).
+    // the ghosts' float difference, rounded in float: a few 1e-12 of the mass; under the
+    // sanitizers in single, a few 1e-11).
     const std::vector<double> ma = a.series("lattice_mass"), mb = b.series("lattice_mass");
     ASSERT_EQ(ma.size(), mb.size());
     for (std::size_t k = 0; k < ma.size(); ++k) {
       if (static_cast<long>(k) >= old.samples && same_build_tolerance == 0.0)
         EXPECT_EQ(ma[k], mb[k]) << "sample " << k << ", " << precision;
-      else EXPECT_NEAR(ma[k], mb[k], 1e-11 * ma[k]) << "sample " << k << ", " << precision;
+      else EXPECT_NEAR(ma[k], mb[k], (same_build_tolerance > 1e-9 ? 1e-9 : 1e-11) * ma[k]) << "sample " << k << ", " << precision;
     }
     ASSERT_EQ(a.snapshot_times(), b.snapshot_times());
     for (std::size_t k = 0; k < a.snapshot_times().size(); ++k) {
