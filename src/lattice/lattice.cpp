@@ -242,8 +242,7 @@ void Lattice<T>::restore_state(const T* data, std::size_t n, long steps, int lay
                                   std::to_string(state_size()) + ")");
     std::copy_n(data, n, f_.get());
   } else {
-    steps_ = steps;  // the conversion reads the parity
-    restore_layout1(data, n);
+    restore_layout1(data, n, steps);
   }
   steps_ = steps;
   velocity_kept_ = false;
@@ -256,7 +255,7 @@ void Lattice<T>::restore_state(const T* data, std::size_t n, long steps, int lay
 // (x = nx - 1) at x = -1, unless a wall bounce refilled it in place. After an even step the
 // ghosts held copies of the real slots, which layout 2 reads across x itself.
 template <class T>
-void Lattice<T>::restore_layout1(const T* data, std::size_t n) {
+void Lattice<T>::restore_layout1(const T* data, std::size_t n, long steps) {
   const std::size_t page = 4096 / sizeof(T);
   const std::size_t line = 64 / sizeof(T);
   const std::size_t first1 = line;
@@ -270,7 +269,7 @@ void Lattice<T>::restore_layout1(const T* data, std::size_t n) {
     return static_cast<std::size_t>(static_cast<std::ptrdiff_t>(first1) + x) +
            pitch1 * (static_cast<std::size_t>(y) + static_cast<std::size_t>(p_.ny) * z);
   };
-  const bool ghosts_hold_values = steps_ % 2 == 0;
+  const bool ghosts_hold_values = steps % 2 == 0;
   std::fill_n(f_.get(), state_size(), T(0));
   for (int i = 0; i < Q; ++i) {
     const T* in = data + static_cast<std::size_t>(i) * stride1;

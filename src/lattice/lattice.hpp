@@ -123,7 +123,7 @@ class Lattice {
   T* pop(int i) { return f_.get() + static_cast<std::size_t>(i) * stride_; }
   const T* pop(int i) const { return f_.get() + static_cast<std::size_t>(i) * stride_; }
   void set_cell(int x, int y, int z, const double f[d3q19::Q]);
-  void restore_layout1(const T* data, std::size_t n);
+  void restore_layout1(const T* data, std::size_t n, long steps);  // steps: the state's parity
 
   Params p_;
   std::size_t n_ = 0;       // cells
