@@ -114,7 +114,8 @@ rbcx_test(test_run_fast fast
   run/test_runner.cpp)
 rbcx_test(test_run_threads threads
   run/test_channel.cpp
-  run/test_session.cpp)
+  run/test_session.cpp
+  sim/test_overlap.cpp)
 
 set(RBCX_TEST_LIBS rbcx_ui)
 rbcx_test(test_ui_fast fast

@@ -49,9 +49,27 @@ StepBenchResult bench_step(int level, StepTerms terms, double seconds, double ra
   return r;
 }
 
+namespace {
+// Wall clock per step of `run` over about `seconds` (at least 4 steps).
+double ms_per_step(sim::Simulation& run, double seconds) {
+  const long s0 = run.steps();
+  const auto t0 = clock::now();
+  while (since(t0) < seconds || run.steps() - s0 < 4) run.step();
+  return since(t0) * 1e3 / static_cast<double>(run.steps() - s0);
+}
+}  // namespace
+
 StepBenchResult bench_setup(const sim::RunSetup& s, double seconds) {
   sim::Simulation run(s);
   run.run(2);
+  // The same step with its stages in sequence first, then the timed one as a run takes it.
+  StepBenchResult r;
+  r.overlapped = run.overlapped();
+  if (r.overlapped) {
+    run.set_overlapped(false);
+    r.in_sequence_step_ms = ms_per_step(run, 0.5 * seconds);
+    run.set_overlapped(true);
+  }
   const sim::StepTimes before = run.times();
   const std::vector<sim::Stage> stages0 = run.stages();
   const long s0 = run.steps();
@@ -59,7 +77,6 @@ StepBenchResult bench_setup(const sim::RunSetup& s, double seconds) {
   while (since(t0) < seconds || run.steps() - s0 < 4) run.step();
   const long steps = run.steps() - s0;
   const sim::StepTimes& t = run.times();
-  StepBenchResult r;
   r.level = s.cell.level;
   r.nodes = run.cell().mesh.size();
   r.n = run.units().n;
@@ -72,7 +89,16 @@ StepBenchResult bench_setup(const sim::RunSetup& s, double seconds) {
   r.interpolate_ms = (t.interpolate - before.interpolate) * k;
   r.move_ms = (t.move - before.move) * k;
   r.lattice_ms = (t.lattice - before.lattice) * k;
-  r.step_ms = r.membrane_ms + r.spread_ms + r.interpolate_ms + r.move_ms + r.lattice_ms;
+  r.step_ms = (t.step - before.step) * k;
+  if (!r.overlapped) r.in_sequence_step_ms = r.step_ms;
+  // The coupled step's lattice step by itself: the cell stays where it is (this run is only
+  // measured from here on).
+  {
+    const long l0 = run.steps();
+    const auto a = clock::now();
+    while (since(a) < seconds * 0.5 || run.steps() - l0 < 4) run.step_lattice_alone();
+    r.lattice_alone_ms = since(a) * 1e3 / static_cast<double>(run.steps() - l0);
+  }
   const auto d0 = clock::now();
   sim::Diagnostics d = run.diagnostics();
   (void)d;
@@ -94,7 +120,7 @@ StepBenchResult bench_setup(const sim::RunSetup& s, double seconds) {
     bs += 2;
   }
   r.bare_lattice_ms = since(b0) * 1e3 / static_cast<double>(bs);
-  r.non_lattice_fraction = (r.step_ms - r.lattice_ms) / r.step_ms;
+  r.non_lattice_fraction = (r.step_ms - r.lattice_alone_ms) / r.step_ms;
   r.membrane_share = r.membrane_ms / r.bare_lattice_ms;
   return r;
 }

@@ -21,9 +21,16 @@ struct StepBenchResult {
   long steps = 0;
   double membrane_ms = 0, spread_ms = 0, interpolate_ms = 0, move_ms = 0, lattice_ms = 0;
   double diagnostics_ms = 0;  // one call of Simulation::diagnostics (per output, not per step)
-  double step_ms = 0;         // sum of the parts
+  double step_ms = 0;         // wall clock per step (the parts add up to more when overlapped)
   double bare_lattice_ms = 0; // the same box with nothing but the fluid
+  // The coupled step's own lattice step alone (the same force field, forced rows and kept
+  // velocity; nothing beside it): what the fluid costs in this step.
+  double lattice_alone_ms = 0;
+  // (step_ms - lattice_alone_ms) / step_ms: the share of the step that is not the fluid's,
+  // "others" (issue 19's goal: <= 10% at level 3).
   double non_lattice_fraction = 0;
+  bool overlapped = false;        // the forces beside the unforced rows (two or more threads)
+  double in_sequence_step_ms = 0; // the same step with the stages one after the other
   double membrane_share = 0;  // membrane_ms / bare_lattice_ms (issue 3's aim: under 5%)
   // ms per step of each stage of the compiled step, by name, in step order (sim/pipeline.hpp).
   std::vector<std::pair<std::string, double>> stages_ms;

@@ -1,5 +1,7 @@
 #include "coupling/ib.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -103,7 +105,8 @@ void spread_planes(const std::vector<SpreadNode>& nodes, const std::vector<int>&
   const bool old_inside_x = old_block.lo[0] >= 0 && old_block.hi[0] < p.nx;
   // The first plane of [lo, hi] on box plane z (beyond hi if none).
   auto first_on = [&](int z, int lo) { return lo + wrap(z - lo, p.nz); };
-#pragma omp parallel for schedule(static)
+  // Inside another parallel region (the coupled step's force thread): on this thread alone.
+#pragma omp parallel for schedule(static) if (!omp_in_parallel())
   for (int j = 0; j < span; ++j) {
     const int z = wrap(u0 + j, p.nz);
     const std::size_t plane = lat.index(0, 0, z);
@@ -179,7 +182,13 @@ void spread_planes(const std::vector<SpreadNode>& nodes, const std::vector<int>&
 
 template <class T>
 void Spreader<T>::spread(const Points& X, const Points& F, lattice::Lattice<T>& lat) {
-  const Block old_block = block_;
+  plan_rows(X, lat);
+  spread_planned(X, F, lat);
+}
+
+template <class T>
+void Spreader<T>::plan_rows(const Points& X, lattice::Lattice<T>& lat) {
+  old_block_ = block_;
   const Eigen::Index count = X.cols();
   const int n = width(kernel_);
   if (count == 0) {
@@ -192,6 +201,16 @@ void Spreader<T>::spread(const Points& X, const Points& F, lattice::Lattice<T>& 
       block_.hi[a] = stencil_first(kernel_, xhi[a]) + n - 1;
     }
   }
+  // Outside the block the force is zero: those rows take the lattice's unforced update.
+  if (count == 0) lat.set_force_rows(0, -1, 0, -1);
+  else lat.set_force_rows(block_.lo[1], block_.hi[1], block_.lo[2], block_.hi[2]);
+}
+
+template <class T>
+void Spreader<T>::spread_planned(const Points& X, const Points& F, lattice::Lattice<T>& lat) {
+  const Block old_block = old_block_;
+  const Eigen::Index count = X.cols();
+  const int n = width(kernel_);
   // Nodes sorted by the first plane of their stencil (a stable counting sort), each stencil
   // computed straight into its place beside the node's force: a plane then reads only the n
   // buckets that reach it, in sequence. On one thread: in parallel the 12 kernel evaluations
@@ -223,9 +242,6 @@ void Spreader<T>::spread(const Points& X, const Points& F, lattice::Lattice<T>& 
     case 3: spread_planes<3, T>(packed_, start, old_block, block_, lat); break;
     default: spread_planes<4, T>(packed_, start, old_block, block_, lat); break;
   }
-  // Outside the block the force is zero: those rows take the lattice's unforced update.
-  if (count == 0) lat.set_force_rows(0, -1, 0, -1);
-  else lat.set_force_rows(block_.lo[1], block_.hi[1], block_.lo[2], block_.hi[2]);
 }
 
 // The reference version, straight from the populations at every stencil point: the coupled

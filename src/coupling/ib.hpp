@@ -39,6 +39,12 @@ class Spreader {
  public:
   explicit Spreader(Kernel k) : kernel_(k) {}
   void spread(const Points& X, const Points& F, lattice::Lattice<T>& lat);
+  // spread() in two halves: plan_rows tells the lattice which rows the nodes at X will force
+  // (the block of their stencils), so it may relax the others before the forces exist;
+  // spread_planned then clears the last block and spreads F from the same X. Together the
+  // same as spread().
+  void plan_rows(const Points& X, lattice::Lattice<T>& lat);
+  void spread_planned(const Points& X, const Points& F, lattice::Lattice<T>& lat);
   Kernel kernel() const { return kernel_; }
   // The nodes of the last spread in plane order, with their stencils (interpolate_kept reuses
   // them).
@@ -46,7 +52,8 @@ class Spreader {
 
  private:
   Kernel kernel_;
-  Block block_;                          // the block the last call wrote
+  Block block_;                          // the block the last call wrote (or plan_rows chose)
+  Block old_block_;                      // the one before it, to clear
   // Kept between calls (no reallocation): nodes sorted by their first z-plane with stencils
   // and forces, where each plane's bucket starts, each node's first plane.
   std::vector<SpreadNode> packed_;

@@ -299,7 +299,7 @@ void Lattice<T>::set_wall_speed(double u) {
 }
 
 template <class T>
-void Lattice<T>::step() {
+SweepArgs<T> Lattice<T>::sweep_args() {
   SweepArgs<T> a;
   a.f = f_.get();
   a.force = force_ ? force_.get() : nullptr;
@@ -316,8 +316,35 @@ void Lattice<T>::step() {
   a.rates = make_rates<T>(p_);
   a.threads = threads_;
   a.odd = steps_ % 2 == 1;
+  return a;
+}
+
+template <class T>
+void Lattice<T>::step() {
+  const SweepArgs<T> a = sweep_args();
   sweep(a);
   velocity_kept_ = a.velocity != nullptr && a.force != nullptr;
+  ++steps_;
+}
+
+template <class T>
+void Lattice<T>::begin_shared_step(SharedStep& s, int threads) {
+  s.args = sweep_args();
+  for (PlaneQueue& q : s.planes) q.reset(p_.nz, threads);
+}
+
+template <class T>
+void Lattice<T>::sweep_part(SharedStep& s, RowPart part, int me) {
+  SweepArgs<T> a = s.args;
+  a.part = part;
+  a.planes = &s.planes[part == RowPart::forced ? 1 : 0];
+  a.me = me;
+  sweep(a);
+}
+
+template <class T>
+void Lattice<T>::end_shared_step(const SharedStep& s) {
+  velocity_kept_ = s.args.velocity != nullptr && s.args.force != nullptr;
   ++steps_;
 }
 

@@ -22,6 +22,7 @@
 
 #include "lattice/d3q19.hpp"
 #include "lattice/params.hpp"
+#include "lattice/sweep.hpp"
 
 namespace rbcx::lattice {
 
@@ -41,6 +42,7 @@ class Lattice {
   const Params& params() const { return p_; }
   std::size_t cells() const { return n_; }
   long steps() const { return steps_; }
+  int threads() const { return threads_; }  // of its own parallel sweeps
   // The raw state for checkpoints: the populations in their storage layout (parity and padding
   // included) and the step count. Layout 2 is this one; layout 1, with a ghost cell at each end
   // of every row (checkpoints written before issue 19's change), is converted on restore.
@@ -92,6 +94,19 @@ class Lattice {
   std::size_t row_pitch() const { return pitch_; }
 
   void step();
+  // One step shared by the threads of an enclosing parallel region, in two parts: the coupled
+  // step relaxes the rows the force field leaves at zero while one thread computes the
+  // membrane's forces and spreads them, then the forced rows. begin_shared_step on one thread
+  // before the region (after set_force_rows), sweep_part on every thread of it (each row is
+  // relaxed once, by whichever thread), end_shared_step on one thread after it. The same
+  // populations and kept velocity as step(), bit for bit (rows are independent).
+  struct SharedStep {
+    SweepArgs<T> args;
+    PlaneQueue planes[2];  // per part: unforced, forced
+  };
+  void begin_shared_step(SharedStep& s, int threads);
+  void sweep_part(SharedStep& s, RowPart part, int me);
+  void end_shared_step(const SharedStep& s);
   void run(long n) {
     for (long s = 0; s < n; ++s) step();
   }
@@ -114,6 +129,7 @@ class Lattice {
   }
 
  private:
+  SweepArgs<T> sweep_args();  // the next step's arguments
   struct Free {
     void operator()(T* p) const;
   };

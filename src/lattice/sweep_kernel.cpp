@@ -220,8 +220,7 @@ void sweep_impl(const SweepArgs<T>& a) {
   for (int i = 0; i < Q; ++i)
     row_step[i] = static_cast<std::ptrdiff_t>(pitch) * (c[i][1] + static_cast<std::ptrdiff_t>(ny) * c[i][2]);
 
-#pragma omp parallel for schedule(static) num_threads(a.threads)
-  for (int row = 0; row < rows; ++row) {
+  auto relax_one_row = [&](int row) {
     const int y = row % ny, z = row / ny;
     const std::size_t here = row_of(y, z);
     const T* src[Q];
@@ -303,7 +302,7 @@ void sweep_impl(const SweepArgs<T>& a) {
         relax_row_lines<T, Odd, Fm, HasForce, true>(nx, line, Fx, Fy, Fz, a.rates, U, pitch, dirs);
       else
         relax_row_lines<T, Odd, Fm, HasForce, false>(nx, line, Fx, Fy, Fz, a.rates, nullptr, 0, dirs);
-      continue;
+      return;
     }
 #endif
     auto relax = [&](int x0, int x1, const T* const* s, T* const* d) {
@@ -340,7 +339,24 @@ void sweep_impl(const SweepArgs<T>& a) {
         if (nx == 1) break;
       }
     }
+  };
+  // The part's rows: a row is forced when there is a force field and row_slot (if any) gives it
+  // a slot.
+  auto in_part = [&](int row) {
+    if (a.part == RowPart::all) return true;
+    const bool forced = a.force && (!a.row_slot || a.row_slot[row] >= 0);
+    return forced == (a.part == RowPart::forced);
+  };
+  if (!a.planes) {
+#pragma omp parallel for schedule(static) num_threads(a.threads)
+    for (int row = 0; row < rows; ++row)
+      if (in_part(row)) relax_one_row(row);
+    return;
   }
+  // Shared with the enclosing region's threads, a z-plane at a time.
+  for (int z = a.planes->next(a.me); z >= 0; z = a.planes->next(a.me))
+    for (int row = z * ny; row < (z + 1) * ny; ++row)
+      if (in_part(row)) relax_one_row(row);
 }
 
 }  // namespace

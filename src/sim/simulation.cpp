@@ -1,6 +1,9 @@
 #include "sim/simulation.hpp"
 
+#include <omp.h>
+
 #include <chrono>
+#include <exception>
 #include <cmath>
 #include <stdexcept>
 #include <type_traits>
@@ -70,6 +73,7 @@ Simulation::Simulation(const RunSetup& s)
   A0_ = membrane::area(cell_.mesh.nodes, cell_.mesh.triangles);
   F_.setZero(3, X_.cols());  // stays zero when no membrane term is on
   compile();
+  set_overlapped(true);
 }
 
 EffectSet Simulation::effects() const {
@@ -98,6 +102,7 @@ void Simulation::compile() {
 
 StepTimes Simulation::times() const {
   StepTimes t;
+  t.step = step_seconds_;
   for (const Stage& s : stages_) switch (s.kind) {
       case StageKind::triangle_terms:
       case StageKind::bending: t.membrane += s.seconds; break;
@@ -158,7 +163,19 @@ void Simulation::run_stage(StageKind k) {
   }
 }
 
+void Simulation::set_overlapped(bool on) {
+  const int threads = std::visit([](const auto& l) { return l.threads(); }, lat_);
+  overlap_ = on && threads > 1;
+}
+
 void Simulation::step() {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (overlap_) step_overlapped();
+  else step_in_sequence();
+  step_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void Simulation::step_in_sequence() {
   // One clock reading per stage boundary: each stage ends where the next starts.
   using clock = std::chrono::steady_clock;
   auto t0 = clock::now();
@@ -167,6 +184,57 @@ void Simulation::step() {
     const auto t1 = clock::now();
     s.seconds += std::chrono::duration<double>(t1 - t0).count();
     t0 = t1;
+  }
+}
+
+// The force stages and spreading on thread 0, beside the other threads' unforced rows; after a
+// barrier (the force field is complete) every thread takes forced rows. Which rows are forced
+// is known before the forces: plan_rows takes it from the node positions. The stages after the
+// lattice run as in sequence.
+void Simulation::step_overlapped() {
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  std::size_t k = 0;
+  while (stages_[k].kind != StageKind::lattice) ++k;
+  const std::size_t lattice_stage = k;
+  std::exception_ptr failed;
+  visit_coupling([&](auto& lat, auto& spreader) {
+    typename std::decay_t<decltype(lat)>::SharedStep shared;
+    spreader.plan_rows(X_, lat);
+    lat.begin_shared_step(shared, lat.threads());
+#pragma omp parallel num_threads(lat.threads())
+    {
+      const int me = omp_get_thread_num();
+      if (me == 0) {
+        // An exception may not leave the region: kept, and thrown after it.
+        try {
+          auto a = clock::now();
+          for (std::size_t i = 0; i < lattice_stage; ++i) {
+            if (stages_[i].kind == StageKind::spread) spreader.spread_planned(X_, F_, lat);
+            else run_stage(stages_[i].kind);
+            const auto b = clock::now();
+            stages_[i].seconds += std::chrono::duration<double>(b - a).count();
+            a = b;
+          }
+        } catch (...) {
+          failed = std::current_exception();
+        }
+      }
+      lat.sweep_part(shared, lattice::RowPart::unforced, me);
+#pragma omp barrier
+      lat.sweep_part(shared, lattice::RowPart::forced, me);
+    }
+    lat.end_shared_step(shared);
+  });
+  if (failed) std::rethrow_exception(failed);
+  t_star_ += units_.gammadot;
+  auto t1 = clock::now();
+  stages_[lattice_stage].seconds += std::chrono::duration<double>(t1 - t0).count();
+  for (std::size_t i = lattice_stage + 1; i < stages_.size(); ++i) {
+    run_stage(stages_[i].kind);
+    const auto t2 = clock::now();
+    stages_[i].seconds += std::chrono::duration<double>(t2 - t1).count();
+    t1 = t2;
   }
 }
 

@@ -12,6 +12,11 @@
 // collision computes, which is step 3's velocity exactly (the state before the collision, with
 // the force of step 2), and the nodes are interpolated from it afterwards; step 5 does not read
 // the node positions, so moving them after it changes nothing.
+// With two or more threads, 1 and 2 run beside the first part of 5: the rows that the force
+// leaves at zero (most of the box) need no force, so the other threads relax them while one
+// thread computes the forces and spreads them; then all relax the forced rows (issue 19: at
+// level 3 the membrane and spreading on one thread left the other core idle for a sixth of
+// the step). Bit for bit the same as in sequence (the rows are independent).
 #include <stdexcept>
 #include <string>
 #include <variant>
@@ -83,8 +88,13 @@ struct State {
 
 // Wall-clock seconds spent in each part of the step, summed since construction: the stages
 // (stages()) gathered by kind, membrane = triangle terms + bending.
+// When the forces overlap the lattice (Simulation::overlapped), the membrane's and spreading's
+// times are their own thread's, spent beside the lattice, and the lattice's is the wall clock
+// from the step's start to the end of its sweep: the stages then add up to more than the step
+// (step, the wall clock of whole steps).
 struct StepTimes {
   double membrane = 0, spread = 0, interpolate = 0, move = 0, lattice = 0;
+  double step = 0;
   double total() const { return membrane + spread + interpolate + move + lattice; }
 };
 
@@ -95,6 +105,16 @@ class Simulation {
   void step();
   void run(long n) {
     for (long k = 0; k < n; ++k) step();
+  }
+  // Whether the forces are computed beside the lattice's unforced rows (the default with two or
+  // more threads); off, the stages run one after the other. The same results either way.
+  bool overlapped() const { return overlap_; }
+  void set_overlapped(bool on);
+  // One lattice step by itself, with the force field, forced rows and kept velocity the last
+  // step left: what the fluid costs in a coupled step, for `rbcx bench step`. The cell does not
+  // move, so the run is no longer one of the scene's after this.
+  void step_lattice_alone() {
+    std::visit([](auto& l) { l.step(); }, lat_);
   }
   // Steps until t* >= t (rounding the number of steps up).
   void run_to(double t_star);
@@ -139,6 +159,8 @@ class Simulation {
   template <class F>
   void visit_coupling(F&& f);
   void run_stage(StageKind k);
+  void step_in_sequence();
+  void step_overlapped();
   void compile();
 
   RunSetup setup_;
@@ -153,6 +175,8 @@ class Simulation {
   double V0_ = 0, A0_ = 0;
   double t_star_ = 0;
   std::vector<Stage> stages_;
+  bool overlap_ = false;
+  double step_seconds_ = 0;  // wall clock of whole steps
   bool first_force_stage_triangles_ = false;  // which stage converts the nodes for the forces
   StageKind last_force_stage_ = StageKind::spread;  // which one writes F_
 };

@@ -1,0 +1,84 @@
+// With two or more threads the coupled step computes the membrane's forces and spreads them on
+// one thread while the others relax the lattice rows the force leaves at zero (issue 19): the
+// same step, bit for bit, as the stages in sequence. Labelled threads, so TSan watches the plane
+// queue and the barrier between the two parts.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "lattice/sweep.hpp"
+#include "scene/scene.hpp"
+#include "sim/simulation.hpp"
+
+using namespace rbcx;
+
+namespace {
+
+// A small disc with every membrane term on, in shear; `extra` as --set overrides.
+sim::RunSetup setup(int threads, const std::vector<std::string>& extra = {}) {
+  const char* toml =
+      "[cell]\nshape = \"biconcave\"\nmesh_level = 2\nbending = 0.05\narea_modulus = 20\nvolume_modulus = 20\n"
+      "theta0_deg = 30\n[flow]\nG = 0.2\n[domain]\nbox = 5\n";
+  sim::RunSetup s = scene::run_setup(scene::parse(toml, "t.toml", extra));
+  s.threads = threads;
+  return s;
+}
+
+void expect_same_steps(const sim::RunSetup& s, int steps) {
+  sim::Simulation overlapped(s), in_sequence(s);
+  ASSERT_TRUE(overlapped.overlapped());
+  in_sequence.set_overlapped(false);
+  ASSERT_FALSE(in_sequence.overlapped());
+  for (int k = 0; k < steps; ++k) {
+    overlapped.step();
+    in_sequence.step();
+  }
+  EXPECT_TRUE((overlapped.positions().array() == in_sequence.positions().array()).all());
+  EXPECT_TRUE((overlapped.velocities().array() == in_sequence.velocities().array()).all());
+  const sim::State a = overlapped.state(), b = in_sequence.state();
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_EQ(a.t_star, b.t_star);
+  EXPECT_TRUE(a.populations == b.populations);
+  // The cell has moved: the comparison is of a step that did something.
+  EXPECT_GT((overlapped.positions() - sim::Simulation(s).positions()).lpNorm<Eigen::Infinity>(), 1e-6);
+}
+
+}  // namespace
+
+TEST(Overlap, TheForcesBesideTheLatticeGiveTheStepInSequenceBitForBit) {
+  for (int threads : {2, 3}) {
+    SCOPED_TRACE(threads);
+    expect_same_steps(setup(threads), 24);
+  }
+  SCOPED_TRACE("single precision, 2-point kernel");
+  expect_same_steps(setup(2, {"domain.precision=\"single\"", "domain.kernel=\"2-point\""}), 24);
+}
+
+TEST(Overlap, OneThreadRunsTheStagesInSequence) {
+  sim::Simulation one(setup(1));
+  EXPECT_FALSE(one.overlapped());
+  one.set_overlapped(true);
+  EXPECT_FALSE(one.overlapped());
+}
+
+// Every plane goes to exactly one thread, whichever segment it is in and however the threads
+// race (more threads than segments have planes, too).
+TEST(Overlap, ThePlaneQueueHandsOutEveryPlaneOnce) {
+  for (int nz : {1, 5, 37, 64}) {
+    for (int threads : {1, 2, 3, 8}) {
+      lattice::PlaneQueue q;
+      q.reset(nz, threads);
+      std::vector<std::atomic<int>> seen(static_cast<std::size_t>(nz));
+      std::vector<std::thread> pool;
+      for (int t = 0; t < threads; ++t)
+        pool.emplace_back([&, t] {
+          for (int z = q.next(t); z >= 0; z = q.next(t)) seen[static_cast<std::size_t>(z)].fetch_add(1);
+        });
+      for (std::thread& th : pool) th.join();
+      for (int z = 0; z < nz; ++z) EXPECT_EQ(seen[static_cast<std::size_t>(z)].load(), 1) << "nz " << nz << " threads " << threads << " z " << z;
+    }
+  }
+}
