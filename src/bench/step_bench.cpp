@@ -50,55 +50,78 @@ StepBenchResult bench_step(int level, StepTerms terms, double seconds, double ra
 }
 
 namespace {
-// Wall clock per step of `run` over about `seconds` (at least 4 steps).
-double ms_per_step(sim::Simulation& run, double seconds) {
-  const long s0 = run.steps();
+// Wall-clock seconds of `steps` calls of f.
+template <class F>
+double timed(int steps, F&& f) {
   const auto t0 = clock::now();
-  while (since(t0) < seconds || run.steps() - s0 < 4) run.step();
-  return since(t0) * 1e3 / static_cast<double>(run.steps() - s0);
+  for (int k = 0; k < steps; ++k) f();
+  return since(t0);
 }
 }  // namespace
 
 StepBenchResult bench_setup(const sim::RunSetup& s, double seconds) {
   sim::Simulation run(s);
   run.run(2);
-  // The same step with its stages in sequence first, then the timed one as a run takes it.
   StepBenchResult r;
-  r.overlapped = run.overlapped();
-  if (r.overlapped) {
-    run.set_overlapped(false);
-    r.in_sequence_step_ms = ms_per_step(run, 0.5 * seconds);
-    run.set_overlapped(true);
-  }
-  const sim::StepTimes before = run.times();
-  const std::vector<sim::Stage> stages0 = run.stages();
-  const long s0 = run.steps();
-  const auto t0 = clock::now();
-  while (since(t0) < seconds || run.steps() - s0 < 4) run.step();
-  const long steps = run.steps() - s0;
-  const sim::StepTimes& t = run.times();
   r.level = s.cell.level;
   r.nodes = run.cell().mesh.size();
   r.n = run.units().n;
-  r.steps = steps;
-  const double k = 1e3 / static_cast<double>(steps);
-  for (std::size_t i = 0; i < run.stages().size(); ++i)
-    r.stages_ms.emplace_back(run.stages()[i].name, (run.stages()[i].seconds - stages0[i].seconds) * k);
-  r.membrane_ms = (t.membrane - before.membrane) * k;
-  r.spread_ms = (t.spread - before.spread) * k;
-  r.interpolate_ms = (t.interpolate - before.interpolate) * k;
-  r.move_ms = (t.move - before.move) * k;
-  r.lattice_ms = (t.lattice - before.lattice) * k;
-  r.step_ms = (t.step - before.step) * k;
-  if (!r.overlapped) r.in_sequence_step_ms = r.step_ms;
-  // The coupled step's lattice step by itself: the cell stays where it is (this run is only
-  // measured from here on).
-  {
-    const long l0 = run.steps();
-    const auto a = clock::now();
-    while (since(a) < seconds * 0.5 || run.steps() - l0 < 4) run.step_lattice_alone();
-    r.lattice_alone_ms = since(a) * 1e3 / static_cast<double>(run.steps() - l0);
+  using Schedule = sim::Simulation::Schedule;
+  run.set_schedule(Schedule::overlapped);
+  const bool can_overlap = run.overlapped();
+  // Three kinds of step in turn, batch by batch, so all three see the same memory bandwidth
+  // (on a shared machine it drifts by 10-20% from minute to minute, and "others" is a small
+  // difference of two of them): the step with the forces beside the lattice (two or more
+  // threads), the step with its stages in sequence, and its lattice step alone (the cell left
+  // where it is: this run is only measured). Batches of an even number of steps: the AA
+  // pattern's two parities differ in speed.
+  constexpr int batch = 16;
+  struct Kind {
+    std::vector<double> stage_s;
+    sim::StepTimes parts;
+    double wall = 0;
+    long steps = 0;
+  } kinds[2];  // in sequence, overlapped
+  double alone_s = 0;
+  long alone_steps = 0, rounds = 0;
+  for (Kind& kd : kinds) kd.stage_s.assign(run.stages().size(), 0.0);
+  const auto t0 = clock::now();
+  while (since(t0) < 2.0 * seconds || rounds < 2) {
+    for (int o = can_overlap ? 1 : 0; o >= 0; --o) {
+      Kind& kd = kinds[o];
+      run.set_schedule(o ? Schedule::overlapped : Schedule::in_sequence);
+      const sim::StepTimes b = run.times();
+      const std::vector<sim::Stage> st = run.stages();
+      kd.wall += timed(batch, [&] { run.step(); });
+      const sim::StepTimes e = run.times();
+      for (std::size_t i = 0; i < kd.stage_s.size(); ++i) kd.stage_s[i] += run.stages()[i].seconds - st[i].seconds;
+      kd.parts.membrane += e.membrane - b.membrane;
+      kd.parts.spread += e.spread - b.spread;
+      kd.parts.interpolate += e.interpolate - b.interpolate;
+      kd.parts.move += e.move - b.move;
+      kd.parts.lattice += e.lattice - b.lattice;
+      kd.steps += batch;
+    }
+    alone_s += timed(batch, [&] { run.step_lattice_alone(); });
+    alone_steps += batch;
+    ++rounds;
   }
+  // The run's step is the faster schedule (Schedule::measure keeps it); its parts are reported.
+  const auto ms = [](const Kind& kd) { return kd.wall * 1e3 / static_cast<double>(kd.steps); };
+  r.overlapped = can_overlap && ms(kinds[1]) < ms(kinds[0]);
+  const Kind& kd = kinds[r.overlapped ? 1 : 0];
+  r.steps = kd.steps;
+  const double k = 1e3 / static_cast<double>(kd.steps);
+  for (std::size_t i = 0; i < kd.stage_s.size(); ++i) r.stages_ms.emplace_back(run.stages()[i].name, kd.stage_s[i] * k);
+  r.membrane_ms = kd.parts.membrane * k;
+  r.spread_ms = kd.parts.spread * k;
+  r.interpolate_ms = kd.parts.interpolate * k;
+  r.move_ms = kd.parts.move * k;
+  r.lattice_ms = kd.parts.lattice * k;
+  r.step_ms = ms(kd);
+  r.in_sequence_step_ms = ms(kinds[0]);
+  r.overlapped_step_ms = can_overlap ? ms(kinds[1]) : 0.0;
+  r.lattice_alone_ms = alone_s * 1e3 / static_cast<double>(alone_steps);
   const auto d0 = clock::now();
   sim::Diagnostics d = run.diagnostics();
   (void)d;

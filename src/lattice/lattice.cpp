@@ -321,6 +321,14 @@ SweepArgs<T> Lattice<T>::sweep_args() {
 
 template <class T>
 void Lattice<T>::step() {
+  if (threads_ > 1 && !omp_in_parallel()) {
+    SharedStep s;
+    begin_shared_step(s, threads_);
+#pragma omp parallel num_threads(threads_)
+    sweep_part(s, RowPart::all, omp_get_thread_num());
+    end_shared_step(s);
+    return;
+  }
   const SweepArgs<T> a = sweep_args();
   sweep(a);
   velocity_kept_ = a.velocity != nullptr && a.force != nullptr;

@@ -73,7 +73,7 @@ Simulation::Simulation(const RunSetup& s)
   A0_ = membrane::area(cell_.mesh.nodes, cell_.mesh.triangles);
   F_.setZero(3, X_.cols());  // stays zero when no membrane term is on
   compile();
-  set_overlapped(true);
+  set_schedule(Schedule::measure);
 }
 
 EffectSet Simulation::effects() const {
@@ -163,16 +163,37 @@ void Simulation::run_stage(StageKind k) {
   }
 }
 
-void Simulation::set_overlapped(bool on) {
-  const int threads = std::visit([](const auto& l) { return l.threads(); }, lat_);
-  overlap_ = on && threads > 1;
+namespace {
+// The measurement of Schedule::measure: warm-up steps, then batches alternating between the two.
+constexpr long trial_warmup = 16, trial_batch = 8, trial_end = trial_warmup + 8 * trial_batch;
+}  // namespace
+
+void Simulation::set_schedule(Schedule s) {
+  can_overlap_ = std::visit([](const auto& l) { return l.threads(); }, lat_) > 1;
+  schedule_ = s;
+  measuring_ = s == Schedule::measure;
+  trial_step_ = 0;
+  trial_seconds_[0] = trial_seconds_[1] = 0.0;
+}
+
+bool Simulation::overlapped() const {
+  if (!can_overlap_) return false;
+  if (schedule_ != Schedule::measure) return schedule_ == Schedule::overlapped;
+  return trial_step_ >= trial_warmup && (trial_step_ - trial_warmup) / trial_batch % 2 == 1;
 }
 
 void Simulation::step() {
+  const bool over = overlapped();
   const auto t0 = std::chrono::steady_clock::now();
-  if (overlap_) step_overlapped();
+  if (over) step_overlapped();
   else step_in_sequence();
-  step_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  step_seconds_ += dt;
+  if (schedule_ == Schedule::measure && can_overlap_) {
+    if (trial_step_ >= trial_warmup) trial_seconds_[over ? 1 : 0] += dt;
+    if (++trial_step_ == trial_end)
+      schedule_ = trial_seconds_[1] < trial_seconds_[0] ? Schedule::overlapped : Schedule::in_sequence;
+  }
 }
 
 void Simulation::step_in_sequence() {
@@ -261,6 +282,7 @@ void Simulation::retune(const RunSetup& s) {
   const membrane::MembraneParams mp = membrane_params(s, units_);
   if (!membrane_.retune(mp)) membrane_ = membrane::Membrane(cell_.mesh, mp);
   compile();
+  if (measuring_) set_schedule(Schedule::measure);  // other terms, another balance
 }
 
 Diagnostics Simulation::diagnostics() const {

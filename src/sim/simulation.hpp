@@ -106,10 +106,15 @@ class Simulation {
   void run(long n) {
     for (long k = 0; k < n; ++k) step();
   }
-  // Whether the forces are computed beside the lattice's unforced rows (the default with two or
-  // more threads); off, the stages run one after the other. The same results either way.
-  bool overlapped() const { return overlap_; }
-  void set_overlapped(bool on);
+  // How a step is scheduled: the forces beside the lattice's unforced rows (two or more
+  // threads), or the stages one after the other. Both give the same bits; which is faster
+  // depends on the machine and on how heavy the forces are (issue 19, measured on 2 cores: at
+  // level 3 without bending the overlap was 5% slower, at level 4 with bending 4% faster), so
+  // by default (measure) steps 16 to 79 after the setup or a retune alternate the two in
+  // batches of 8 and the faster one is kept.
+  enum class Schedule { measure, overlapped, in_sequence };
+  void set_schedule(Schedule s);
+  bool overlapped() const;  // how the next step runs
   // One lattice step by itself, with the force field, forced rows and kept velocity the last
   // step left: what the fluid costs in a coupled step, for `rbcx bench step`. The cell does not
   // move, so the run is no longer one of the scene's after this.
@@ -175,7 +180,11 @@ class Simulation {
   double V0_ = 0, A0_ = 0;
   double t_star_ = 0;
   std::vector<Stage> stages_;
-  bool overlap_ = false;
+  bool can_overlap_ = false;  // two or more threads
+  Schedule schedule_ = Schedule::measure;
+  bool measuring_ = false;    // schedule_ was measure: a retune measures again
+  long trial_step_ = 0;       // steps since the measurement began
+  double trial_seconds_[2] = {0, 0};  // in sequence, overlapped
   double step_seconds_ = 0;  // wall clock of whole steps
   bool first_force_stage_triangles_ = false;  // which stage converts the nodes for the forces
   StageKind last_force_stage_ = StageKind::spread;  // which one writes F_

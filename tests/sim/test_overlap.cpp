@@ -29,8 +29,9 @@ sim::RunSetup setup(int threads, const std::vector<std::string>& extra = {}) {
 
 void expect_same_steps(const sim::RunSetup& s, int steps) {
   sim::Simulation overlapped(s), in_sequence(s);
+  overlapped.set_schedule(sim::Simulation::Schedule::overlapped);
   ASSERT_TRUE(overlapped.overlapped());
-  in_sequence.set_overlapped(false);
+  in_sequence.set_schedule(sim::Simulation::Schedule::in_sequence);
   ASSERT_FALSE(in_sequence.overlapped());
   for (int k = 0; k < steps; ++k) {
     overlapped.step();
@@ -60,8 +61,29 @@ TEST(Overlap, TheForcesBesideTheLatticeGiveTheStepInSequenceBitForBit) {
 TEST(Overlap, OneThreadRunsTheStagesInSequence) {
   sim::Simulation one(setup(1));
   EXPECT_FALSE(one.overlapped());
-  one.set_overlapped(true);
+  one.set_schedule(sim::Simulation::Schedule::overlapped);
   EXPECT_FALSE(one.overlapped());
+}
+
+// By default the first steps try both schedules in turn and keep one; the run is the same bit
+// for bit as one that never overlaps, through the trial and after it.
+TEST(Overlap, TheMeasuredScheduleTriesBothAndKeepsOne) {
+  const sim::RunSetup s = setup(2);
+  sim::Simulation measured(s), in_sequence(s);
+  in_sequence.set_schedule(sim::Simulation::Schedule::in_sequence);
+  int overlapped_steps = 0;
+  for (int k = 0; k < 100; ++k) {
+    if (k < 80) overlapped_steps += measured.overlapped();
+    measured.step();
+    in_sequence.step();
+  }
+  EXPECT_EQ(overlapped_steps, 32);  // four batches of eight of the 64 measured steps
+  const bool kept = measured.overlapped();
+  measured.step();
+  EXPECT_EQ(measured.overlapped(), kept);  // decided: no more switching
+  in_sequence.step();
+  EXPECT_TRUE((measured.positions().array() == in_sequence.positions().array()).all());
+  EXPECT_TRUE(measured.state().populations == in_sequence.state().populations);
 }
 
 // Every plane goes to exactly one thread, whichever segment it is in and however the threads
