@@ -92,6 +92,7 @@ set(RBCX_TEST_LIBS rbcx_scene)
 rbcx_test(test_scene_fast fast
   scene/test_scene.cpp
   sim/test_pipeline.cpp
+  sim/test_overlap.cpp
   sim/test_single_precision.cpp)
 target_compile_definitions(test_scene_fast PRIVATE RBCX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
@@ -115,7 +116,7 @@ rbcx_test(test_run_fast fast
 rbcx_test(test_run_threads threads
   run/test_channel.cpp
   run/test_session.cpp
-  sim/test_overlap.cpp)
+  lattice/test_plane_queue.cpp)
 
 set(RBCX_TEST_LIBS rbcx_ui)
 rbcx_test(test_ui_fast fast

@@ -1,15 +1,13 @@
-// With two or more threads the coupled step computes the membrane's forces and spreads them on
+// With two or more threads the coupled step can compute the membrane's forces and spread them on
 // one thread while the others relax the lattice rows the force leaves at zero (issue 19): the
-// same step, bit for bit, as the stages in sequence. Labelled threads, so TSan watches the plane
-// queue and the barrier between the two parts.
+// same step, bit for bit, as the stages in sequence. Label fast (ASan and UBSan run it), not
+// threads: TSan does not see libgomp's barriers and reports every OpenMP hand-over as a race;
+// the plane queue the threads share is tested under TSan with std::thread (test_plane_queue.cpp).
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <string>
-#include <thread>
 #include <vector>
 
-#include "lattice/sweep.hpp"
 #include "scene/scene.hpp"
 #include "sim/simulation.hpp"
 
@@ -86,21 +84,3 @@ TEST(Overlap, TheMeasuredScheduleTriesBothAndKeepsOne) {
   EXPECT_TRUE(measured.state().populations == in_sequence.state().populations);
 }
 
-// Every plane goes to exactly one thread, whichever segment it is in and however the threads
-// race (more threads than segments have planes, too).
-TEST(Overlap, ThePlaneQueueHandsOutEveryPlaneOnce) {
-  for (int nz : {1, 5, 37, 64}) {
-    for (int threads : {1, 2, 3, 8}) {
-      lattice::PlaneQueue q;
-      q.reset(nz, threads);
-      std::vector<std::atomic<int>> seen(static_cast<std::size_t>(nz));
-      std::vector<std::thread> pool;
-      for (int t = 0; t < threads; ++t)
-        pool.emplace_back([&, t] {
-          for (int z = q.next(t); z >= 0; z = q.next(t)) seen[static_cast<std::size_t>(z)].fetch_add(1);
-        });
-      for (std::thread& th : pool) th.join();
-      for (int z = 0; z < nz; ++z) EXPECT_EQ(seen[static_cast<std::size_t>(z)].load(), 1) << "nz " << nz << " threads " << threads << " z " << z;
-    }
-  }
-}
