@@ -225,7 +225,7 @@ void sweep_impl(const SweepArgs<T>& a) {
     const std::size_t here = row_of(y, z);
     const T* src[Q];
     T* dst[Q];
-    T add_src[Q], add_dst[Q];
+    T add_src[Q] = {}, add_dst[Q] = {};  // Ladd's terms, set in wall rows (zero elsewhere)
     int sx[Q], dx[Q];  // the x shift in src[i] and dst[i] (0 where a wall bounce stays put)
     bool wall_row = false;
     const bool plain = y > 0 && y < ny - 1 && z > 0 && z < nz - 1;
