@@ -56,6 +56,10 @@ add_library(rbcx_sim STATIC
   sim/orientation.cpp
   sim/slice.cpp
   sim/watchdog.cpp
+  sim/model.cpp
+  sim/state.cpp
+  sim/step.cpp
+  sim/measure.cpp
   sim/simulation.cpp)
 target_include_directories(rbcx_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rbcx_sim PUBLIC rbcx_coupling)

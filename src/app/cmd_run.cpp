@@ -140,7 +140,7 @@ int cmd_run(int argc, char** argv) {
   const std::string h5 = out + "/results.h5";
   ResultsObserver results([&](int) { return h5; }, false);
   if (resuming) {
-    sim::State st;
+    sim::SavedState st;
     st.steps = resume.steps;
     st.t_star = resume.t_star;
     st.X = std::move(resume.positions);

@@ -135,7 +135,7 @@ void ResultsObserver::end(const run::Runner& r, const run::Outcome& o) {
   out_.reset();
 }
 
-void Checkpointer::write(const run::Runner& r, const sim::State& st, long samples, long snapshots) {
+void Checkpointer::write(const run::Runner& r, const sim::SavedState& st, long samples, long snapshots) {
   const auto t0 = clock::now();
   io::Checkpoint c;
   c.scene_toml = scene::to_toml(r.scene());

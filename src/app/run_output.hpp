@@ -90,13 +90,13 @@ class Checkpointer : public run::Observer {
     // Snapshots are states worth keeping, and so is a fresh run's first.
     if (snapshot || r.samples() == 1) keep(r);
     if (every_seconds_ > 0 && std::chrono::duration<double>(clock::now() - last_).count() > every_seconds_) {
-      write(r, r.simulation().state(), r.samples(), r.snapshots());
+      write(r, r.simulation().save(), r.samples(), r.snapshots());
       last_ = clock::now();
     }
   }
   void end(const run::Runner& r, const run::Outcome& o) override {
     if (o.end != run::End::failed)
-      write(r, r.simulation().state(), r.samples(), r.snapshots());
+      write(r, r.simulation().save(), r.samples(), r.snapshots());
     else if (good_.populations.size())
       write(r, good_, good_samples_, good_snapshots_);
   }
@@ -110,19 +110,19 @@ class Checkpointer : public run::Observer {
  private:
   using clock = std::chrono::steady_clock;
   void keep(const run::Runner& r) {
-    good_ = r.simulation().state();
+    good_ = r.simulation().save();
     good_samples_ = r.samples();
     good_snapshots_ = r.snapshots();
   }
   // The scene in force (a live session's changes included) goes with the state.
-  void write(const run::Runner& r, const sim::State& st, long samples, long snapshots);
+  void write(const run::Runner& r, const sim::SavedState& st, long samples, long snapshots);
   std::string path_;
   double last_mb_ = 0, last_seconds_ = 0;
   int written_ = 0;
   double every_seconds_;
   bool resumed_;
   clock::time_point last_ = clock::now();
-  sim::State good_;
+  sim::SavedState good_;
   long good_samples_ = 0, good_snapshots_ = 0;
 };
 

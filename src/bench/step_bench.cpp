@@ -91,15 +91,10 @@ StepBenchResult bench_setup(const sim::RunSetup& s, double seconds) {
       Kind& kd = kinds[o];
       run.set_schedule(o ? Schedule::overlapped : Schedule::in_sequence);
       const sim::StepTimes b = run.times();
-      const std::vector<sim::Stage> st = run.stages();
+      const std::vector<double> st = run.stage_seconds();
       kd.wall += timed(batch, [&] { run.step(); });
-      const sim::StepTimes e = run.times();
-      for (std::size_t i = 0; i < kd.stage_s.size(); ++i) kd.stage_s[i] += run.stages()[i].seconds - st[i].seconds;
-      kd.parts.membrane += e.membrane - b.membrane;
-      kd.parts.spread += e.spread - b.spread;
-      kd.parts.interpolate += e.interpolate - b.interpolate;
-      kd.parts.move += e.move - b.move;
-      kd.parts.lattice += e.lattice - b.lattice;
+      for (std::size_t i = 0; i < kd.stage_s.size(); ++i) kd.stage_s[i] += run.stage_seconds()[i] - st[i];
+      kd.parts += run.times() - b;
       kd.steps += batch;
     }
     alone_s += timed(batch, [&] { run.step_lattice_alone(); });

@@ -24,7 +24,7 @@ Runner::Runner(const scene::Scene& sc, int threads)
       sim_(std::make_unique<sim::Simulation>(setup_of(sc, threads))),
       follow_normal_(sc.shape != "sphere") {}
 
-void Runner::resume(const sim::State& s, long samples, long snapshots, Series so_far) {
+void Runner::resume(const sim::SavedState& s, long samples, long snapshots, Series so_far) {
   sim_->restore(s);
   next_output_ = samples;
   next_snapshot_ = snapshots;

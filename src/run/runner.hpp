@@ -57,7 +57,7 @@ class Runner {
 
   // Continues from a checkpoint: its state, output counts, and the series so far (the regime is
   // classified over the whole run). Throws std::invalid_argument if the state does not fit.
-  void resume(const sim::State& s, long samples, long snapshots, Series so_far);
+  void resume(const sim::SavedState& s, long samples, long snapshots, Series so_far);
   // Observers are told in the order they were added; they must outlive the runner's use of them.
   void observe(Observer& o) { observers_.push_back(&o); }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The coupled step as a list of named stages, compiled from the effects a scene calls for: an
 // effect that is off has no stage, or no part in the one pass it shares with others, and costs
-// nothing. Stage order and why: simulation.hpp. Timers are kept per stage, so `rbcx bench step`
+// nothing. Stage order and why: step.hpp. Timers are kept per stage (Workspace), so `rbcx bench step`
 // reports each by name.
 //
 // Names: a stage that computes effects is named by them, joined with '+': the in-plane terms
@@ -37,8 +37,7 @@ inline constexpr StageInfo stage_table[] = {
 struct Stage {
   StageKind kind;
   std::string name;
-  EffectSet effects;   // what it computes (none: it serves them all)
-  double seconds = 0;  // wall clock spent in it since the simulation was built
+  EffectSet effects;  // what it computes (none: it serves them all)
 };
 
 // The stages for the effects the solver computes (the physics ones; marker and flow_field are
@@ -51,7 +50,7 @@ inline std::vector<Stage> compile_stages(const EffectSet& on) {
         if (!n.empty()) n += '+';
         n += i.name;
       }
-    return Stage{k, n.empty() ? stage_table[static_cast<int>(k)].base : n, e, 0.0};
+    return Stage{k, n.empty() ? stage_table[static_cast<int>(k)].base : n, e};
   };
   std::vector<Stage> s;
   EffectSet tri;

@@ -1,90 +1,19 @@
 #pragma once
-// One cell in simple shear: the coupled IB-LBM-FEM time loop (seed section 2.4), in lattice units.
-//
-// Step order (reference notes 6.6, after Krueger's recommendation):
-//   1. membrane forces F(X) from the current node positions          (FEM, seed eq. 6-7)
-//   2. spread F to the lattice force density                          (seed eq. 8)
-//   3. interpolate the velocity at the nodes from the current populations with the new force
-//      (the Guo velocity u = (sum c f + F/2)/rho, the same the collision uses)  (eq. 11)
-//   4. move the nodes, X += U dt                                      (explicit Euler, eq. 12)
-//   5. collide and stream with the force                              (seed eq. 1)
-// Carried out as 1, 2, 5, 3, 4: the sweep of step 5 keeps the velocity each forced cell's
-// collision computes, which is step 3's velocity exactly (the state before the collision, with
-// the force of step 2), and the nodes are interpolated from it afterwards; step 5 does not read
-// the node positions, so moving them after it changes nothing.
-// With two or more threads, 1 and 2 run beside the first part of 5: the rows that the force
-// leaves at zero (most of the box) need no force, so the other threads relax them while one
-// thread computes the forces and spreads them; then all relax the forced rows (issue 19: at
-// level 3 the membrane and spreading on one thread left the other core idle for a sixth of
-// the step). Bit for bit the same as in sequence (the rows are independent).
+// One cell in simple shear, as one object: its Model (what the run is, sim/model.hpp), its State
+// (where it is, sim/state.hpp) and the step's Workspace (sim/step.hpp, which says how a step
+// goes), with the choice of schedule for the step. The run loop, the session, the benchmarks
+// and the tests drive this; the step itself is the free functions of sim/step.hpp.
 #include <stdexcept>
 #include <string>
 #include <variant>
 #include <vector>
 
-#include "coupling/ib.hpp"
-#include "lattice/lattice.hpp"
-#include "membrane/membrane.hpp"
-#include "membrane/shapes.hpp"
-#include "sim/diagnostics.hpp"
-#include "sim/pipeline.hpp"
-#include "sim/units.hpp"
+#include "sim/measure.hpp"
+#include "sim/model.hpp"
+#include "sim/state.hpp"
+#include "sim/step.hpp"
 
 namespace rbcx::sim {
-
-// Thrown by Simulation::step when a node velocity is not finite or above one lattice spacing
-// per step: the coupling has blown up, and going on would spread garbage (or nothing) into the
-// fluid. The state is left as it was before the node update.
-struct Instability : std::runtime_error {
-  Instability(long step, int node, double speed);
-  long step;
-  int node;
-  double speed;
-};
-
-struct RunSetup {
-  Dimensionless flow;
-  membrane::CellSpec cell;  // radius is ignored: flow.radius sets it (in lattice spacings)
-  std::string law = "skalak";
-  membrane::BendingModel bending_model = membrane::BendingModel::helfrich;
-  double C = 1.0;
-  double area_modulus = 0.0;    // kS / Es, global area penalty (0: off)
-  double volume_modulus = 0.0;  // kV R / Es, global volume penalty (0: off)
-  bool elastic = true;  // the effect "elasticity"
-  bool shear = true;    // the effect "shear": moving walls (false: walls at rest, still fluid)
-  bool marker = true;   // the effect "marker": the marker's angle is measured (off: NaN)
-  double y0 = 0.0;      // start above the centre plane, lattice spacings
-  coupling::Kernel kernel = coupling::Kernel::four_point;
-  lattice::Collision collision = lattice::Collision::trt;
-  bool single = false;  // single-precision populations and force field (domain.precision)
-  int threads = 0;
-};
-
-struct Diagnostics {
-  double t_star = 0;
-  Section section;                 // D_xy, theta in the shear plane
-  Ellipsoid ellipsoid;             // the same from the volume's inertia ellipsoid (RP98's measure)
-  double marker_angle_deg = 0;     // marker about the section centroid
-  // The disc's long axis in the shear plane, its normal followed through time (sim/orientation.hpp):
-  // set by the run loop, which keeps that history; the section's theta for a sphere, whose
-  // normal is not defined.
-  double axis_deg = 0;
-  double volume_rel = 1, area_rel = 1;
-  membrane::EnergyBudget energy;   // lattice units
-  double min_angle_deg = 0;        // smallest triangle angle of the deformed mesh
-  double lattice_mass = 0;         // sum of rho over the box
-};
-
-// Everything a run needs to continue bit for bit: the lattice's raw populations and step count,
-// the node positions and the integrated t*. The rest (cell, moduli, units) follows from the
-// setup. The force field is not kept: each step spreads it afresh.
-struct State {
-  long steps = 0;
-  double t_star = 0;
-  membrane::Points X;
-  std::vector<double> populations;
-  int population_layout = lattice::Lattice<double>::state_layout;  // see Lattice::restore_state
-};
 
 // Wall-clock seconds spent in each part of the step, summed since construction: the stages
 // (stages()) gathered by kind, membrane = triangle terms + bending.
@@ -96,6 +25,16 @@ struct StepTimes {
   double membrane = 0, spread = 0, interpolate = 0, move = 0, lattice = 0;
   double step = 0;
   double total() const { return membrane + spread + interpolate + move + lattice; }
+  // Differences and sums of part-by-part times: what a batch of steps spent, and their total.
+  StepTimes operator-(const StepTimes& o) const {
+    return {membrane - o.membrane, spread - o.spread, interpolate - o.interpolate, move - o.move, lattice - o.lattice,
+            step - o.step};
+  }
+  StepTimes& operator+=(const StepTimes& o) {
+    membrane += o.membrane, spread += o.spread, interpolate += o.interpolate, move += o.move, lattice += o.lattice;
+    step += o.step;
+    return *this;
+  }
 };
 
 class Simulation {
@@ -119,7 +58,7 @@ class Simulation {
   // step left: what the fluid costs in a coupled step, for `rbcx bench step`. The cell does not
   // move, so the run is no longer one of the scene's after this.
   void step_lattice_alone() {
-    std::visit([](auto& l) { l.step(); }, lat_);
+    std::visit([](auto& l) { l.step(); }, state_.fluid);
   }
   // Steps until t* >= t (rounding the number of steps up).
   void run_to(double t_star);
@@ -130,64 +69,48 @@ class Simulation {
   // std::invalid_argument saying a restart is needed. Applies from the next step on.
   void retune(const RunSetup& s);
 
-  long steps() const {
-    return std::visit([](const auto& l) { return l.steps(); }, lat_);
-  }
+  const Model& model() const { return model_; }
+  const State& state() const { return state_; }
+  long steps() const { return state_.steps(); }
   // t* = integral of gammadot dt: the sum over steps, since a retune may change gammadot.
-  double t_star() const { return t_star_; }
-  const RunSetup& setup() const { return setup_; }
-  State state() const;
-  // Throws std::invalid_argument if the state does not fit this setup (other mesh or lattice).
-  void restore(const State& s);
-  const LatticeUnits& units() const { return units_; }
-  const membrane::Cell& cell() const { return cell_; }
-  const membrane::Points& positions() const { return X_; }  // lattice coordinates
-  const membrane::Points& velocities() const { return U_; }  // of the last step, lattice units
+  double t_star() const { return state_.t_star; }
+  const RunSetup& setup() const { return model_.setup; }
+  // The state as a checkpoint keeps it, and back; restore throws std::invalid_argument if the
+  // saved state does not fit this setup (other mesh or lattice).
+  SavedState save() const { return sim::save(state_); }
+  void restore(const SavedState& s) { sim::restore(model_, state_, s); }
+  const LatticeUnits& units() const { return model_.units; }
+  const membrane::Cell& cell() const { return model_.cell; }
+  const membrane::Points& positions() const { return state_.X; }   // lattice coordinates
+  const membrane::Points& velocities() const { return state_.U; }  // of the last step, lattice units
   // The fluid, in the precision of the setup: f is called with a const Lattice<double>& or
   // Lattice<float>& (a generic lambda), and its result returned.
   template <class F>
   decltype(auto) visit_lattice(F&& f) const {
-    return std::visit(std::forward<F>(f), lat_);
+    return std::visit(std::forward<F>(f), state_.fluid);
   }
   double wall_speed() const {
     return visit_lattice([](const auto& l) { return l.wall_speed(); });
   }
-  Diagnostics diagnostics() const;
+  Diagnostics diagnostics() const { return sim::diagnostics(model_, state_); }
   StepTimes times() const;
-  // The step's stages, compiled from the setup's effects, with their times (pipeline.hpp).
-  const std::vector<Stage>& stages() const { return stages_; }
+  // The step's stages, compiled from the setup's effects (pipeline.hpp), and the wall clock
+  // spent in each since construction (the same order).
+  const std::vector<Stage>& stages() const { return model_.stages; }
+  const std::vector<double>& stage_seconds() const { return work_.stage_seconds; }
   // The physics effects this setup computes: what the stages were compiled from.
-  EffectSet effects() const;
+  EffectSet effects() const { return model_.effects; }
 
  private:
-  // f(lattice, its spreader) in the setup's precision (defined in simulation.cpp, its only user).
-  template <class F>
-  void visit_coupling(F&& f);
-  void run_stage(StageKind k);
-  void step_in_sequence();
-  void step_overlapped();
-  void compile();
-
-  RunSetup setup_;
-  LatticeUnits units_;
-  membrane::Cell cell_;     // reference shape, centred at the origin
-  membrane::Membrane membrane_;
-  // Populations and force field in double or single precision; the membrane, the coupling's
-  // sums and the node positions stay double.
-  std::variant<lattice::Lattice<double>, lattice::Lattice<float>> lat_;
-  std::variant<coupling::Spreader<double>, coupling::Spreader<float>> spreader_;
-  membrane::Points X_, F_, U_;
-  double V0_ = 0, A0_ = 0;
-  double t_star_ = 0;
-  std::vector<Stage> stages_;
+  Model model_;
+  State state_;
+  Workspace work_;
   bool can_overlap_ = false;  // two or more threads
   Schedule schedule_ = Schedule::measure;
   bool measuring_ = false;    // schedule_ was measure: a retune measures again
   long trial_step_ = 0;       // steps since the measurement began
   double trial_seconds_[2] = {0, 0};  // in sequence, overlapped
   double step_seconds_ = 0;  // wall clock of whole steps
-  bool first_force_stage_triangles_ = false;  // which stage converts the nodes for the forces
-  StageKind last_force_stage_ = StageKind::spread;  // which one writes F_
 };
 
 }  // namespace rbcx::sim

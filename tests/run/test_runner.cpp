@@ -97,7 +97,7 @@ TEST(Runner, AStoppedRunResumesToTheSameRows) {
   first.begin();
   const run::Outcome o1 = first.run_until(first.steps_at(0.23));
   EXPECT_EQ(o1.end, run::End::until);
-  const sim::State st = first.simulation().state();
+  const sim::SavedState st = first.simulation().save();
   run::Runner second(sc);
   Rows part2;
   second.observe(part2);

@@ -37,7 +37,7 @@ void expect_same_steps(const sim::RunSetup& s, int steps) {
   }
   EXPECT_TRUE((overlapped.positions().array() == in_sequence.positions().array()).all());
   EXPECT_TRUE((overlapped.velocities().array() == in_sequence.velocities().array()).all());
-  const sim::State a = overlapped.state(), b = in_sequence.state();
+  const sim::SavedState a = overlapped.save(), b = in_sequence.save();
   EXPECT_EQ(a.steps, b.steps);
   EXPECT_EQ(a.t_star, b.t_star);
   EXPECT_TRUE(a.populations == b.populations);
@@ -81,6 +81,6 @@ TEST(Overlap, TheMeasuredScheduleTriesBothAndKeepsOne) {
   EXPECT_EQ(measured.overlapped(), kept);  // decided: no more switching
   in_sequence.step();
   EXPECT_TRUE((measured.positions().array() == in_sequence.positions().array()).all());
-  EXPECT_TRUE(measured.state().populations == in_sequence.state().populations);
+  EXPECT_TRUE(measured.save().populations == in_sequence.save().populations);
 }
 

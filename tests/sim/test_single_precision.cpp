@@ -36,7 +36,7 @@ TEST(SinglePrecision, CoupledRunFollowsTheDoubleOne) {
 TEST(SinglePrecision, StateRoundTripIsExact) {
   sim::Simulation a(capsule("single"));
   a.run(30);
-  const sim::State s = a.state();
+  const sim::SavedState s = a.save();
   a.run(20);
   sim::Simulation b(capsule("single"));
   b.restore(s);
