@@ -76,11 +76,11 @@ std::optional<sim::Alarm> Runner::step() {
   try {
     sim_->step();
   } catch (const sim::Instability& e) {
-    return sim::alarm_of(*sim_, e);
+    return sim::alarm_of(sim_->model(), e);
   }
   if (sim_->steps() < steps_at(next_output_ * scene_->output_every)) return std::nullopt;
   // The watchdog at every output: a failed check stops the run with the reason.
-  if (auto alarm = sim::inspect(*sim_)) return alarm;
+  if (auto alarm = sim::inspect(sim_->model(), sim_->state())) return alarm;
   const double every = scene_->snapshot_every;
   output(every > 0 && sim_->t_star() >= next_snapshot_ * every - snapshot_slack);
   return std::nullopt;
@@ -98,7 +98,7 @@ Outcome Runner::run_until(long stop_steps, const std::atomic<int>* stop) {
   const bool at_end = sim_->steps() >= end_steps();
   if (sim_->steps() > first && !on_output) {
     // Stopped between outputs: check the state here too, and give t_end its row.
-    if (auto alarm = sim::inspect(*sim_)) return {End::failed, alarm->message()};
+    if (auto alarm = sim::inspect(sim_->model(), sim_->state())) return {End::failed, alarm->message()};
     if (at_end) {
       const double every = scene_->snapshot_every;
       output(every > 0 && sim_->t_star() >= next_snapshot_ * every - snapshot_slack);

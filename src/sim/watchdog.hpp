@@ -11,7 +11,9 @@
 #include <optional>
 #include <string>
 
-#include "sim/simulation.hpp"
+#include "sim/model.hpp"
+#include "sim/state.hpp"
+#include "sim/step.hpp"
 
 namespace rbcx::sim {
 
@@ -34,8 +36,8 @@ struct Alarm {
   std::string message() const;
 };
 
-std::optional<Alarm> inspect(const Simulation& s, const WatchdogLimits& limits = {});
+std::optional<Alarm> inspect(const Model& m, const State& s, const WatchdogLimits& limits = {});
 // The alarm for an Instability thrown by a step.
-Alarm alarm_of(const Simulation& s, const Instability& e);
+Alarm alarm_of(const Model& m, const Instability& e);
 
 }  // namespace rbcx::sim

@@ -18,7 +18,7 @@ namespace cli_test {
 
 inline const std::string sweep_scene = std::string(RBCX_SOURCE_DIR) +
                                        "/assets/scenes/validation_G0.2.toml --set cell.mesh_level=2 --set domain.box=6 "
-                                       "--set run.snapshot_every=0.1 --threads 1";
+                                       "--set run.snapshot_every=0.1 --set run.t_end=10 --threads 1";
 
 // A numeric column of DIR/sweep.h5 (/points/NAME).
 inline std::vector<double> sweep_numbers(const std::string& h5, const std::string& name) {

@@ -49,9 +49,11 @@ TEST(Cli, CheckPrintsLatticeParametersAndWarnsWithTheKeyToChange) {
   EXPECT_THAT(r.out, HasSubstr("flow.Re = \"auto\""));
   // A long tank-treading run without the bending that keeps it from folding (issue 15) is told
   // so; the shipped swinging scenes carry it.
-  r = rbcx("check " + scenes + "validation_G0.2.toml --set run.t_end=60");
+  r = rbcx("check " + scenes + "validation_G0.2.toml --set cell.bending=0 --set run.t_end=60");
   EXPECT_THAT(r.out, HasSubstr("warning: cell.bending = 0 at G = 0.2"));
   EXPECT_THAT(r.out, HasSubstr("set cell.bending = 0.008"));
+  r = rbcx("check " + scenes + "validation_G0.2.toml");  // its own t* = 60 carries the bending
+  EXPECT_THAT(r.out, ::testing::Not(HasSubstr("cell.bending =")));
   for (const char* G : {"0.87", "1.0", "1.5", "2.3"}) {
     r = rbcx("check " + scenes + "swinging_G" + G + ".toml");
     EXPECT_EQ(r.code, 0) << G;

@@ -35,9 +35,9 @@ const std::map<std::string, std::string> expected = {
     {"swinging_G1.0", "swinging"},
     {"swinging_G1.5", "swinging"},
     {"swinging_G2.3", "swinging"},
-    {"validation_G0.2", ""},        // t* = 10 (seed Figs. 7-9); its tank-treading period is ~28 t*
-    {"mesh_resolution_G0.025", ""},  // t* = 5 (seed Fig. 6)
-    {"spheroid_jeffery", ""},        // a rigid-spheroid check at 123 000 steps per t*
+    {"validation_G0.2", "swinging"},  // t* = 60 with bending 0.04 G (the scene says why)
+    {"mesh_resolution_G0.025", "tumbling"},
+    {"spheroid_jeffery", "tumbling"},
 };
 
 std::vector<std::string> scenes() {
