@@ -3,7 +3,9 @@
 // membrane's terms with their moduli, the lattice's parameters, the effects and the stages of
 // the step they call for (issue 16, the MuJoCo split: mjModel / mjData). The step reads a Model
 // and changes only a State (sim/state.hpp); a live change re-derives the Model (retune, in
-// sim/step.hpp) and keeps the State.
+// sim/step.hpp) and keeps the State. Unlike mjModel, one Model steps one State at a time: the
+// membrane's terms keep their per-node scratch inside themselves (membrane.hpp, "not for
+// concurrent calls"), and the fluid object of a State carries a copy of Model::lattice.
 #include <string>
 #include <vector>
 
