@@ -158,6 +158,11 @@ rbcx_test(test_cli_fast fast
   app/test_cli_sweep.cpp)
 target_compile_definitions(test_cli_fast PRIVATE RBCX_BINARY="$<TARGET_FILE:rbcx>" RBCX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli_fast rbcx)
+# Every shipped recording played at its quick preset ends classified (label long: ~40 min).
+rbcx_test(test_recordings_long long
+  app/test_recordings_classified_long.cpp)
+target_compile_definitions(test_recordings_long PRIVATE RBCX_BINARY="$<TARGET_FILE:rbcx>" RBCX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_recordings_long rbcx)
 # The MPI sweep runner, where MPI is (label `mpi`: not under the sanitizers, whose runtime
 # and OpenMPI's do not mix).
 find_package(MPI COMPONENTS C)

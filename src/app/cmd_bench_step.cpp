@@ -23,11 +23,13 @@ const char* step_usage =
     "interpolation, node update and lattice, for three sets of membrane terms (Skalak; with\n"
     "bending; with bending, area and volume penalties), next to the bare lattice of the same box\n"
     "(nothing but the fluid), plus one diagnostics call. \"membr/bare\" is the membrane forces'\n"
-    "time over one bare lattice step. The step is timed two ways in turn: \"in seq\", its stages one\n"
-    "after the other, and \"overlap\" (two or more threads), the membrane forces and spreading on\n"
-    "one thread beside the lattice's unforced rows; \"step ms\" and the parts are the faster one's,\n"
-    "as a run keeps it (overlapped, the force stages' times are their thread's and \"lattice\" is the\n"
-    "wall clock from the step's start to the end of the sweep). \"alone\": the same lattice step by\n"
+    "time over one bare lattice step. The step is timed three ways in turn: \"in seq\", its stages\n"
+    "one after the other; \"overlap\" (two or more threads), the membrane forces and spreading on\n"
+    "one thread beside the lattice's unforced rows, then the forced rows on all; \"pipe\" (two or\n"
+    "more threads), the whole coupled chain (forces, spreading, forced rows, interpolation, move)\n"
+    "on one thread beside the unforced rows. \"step ms\" and the parts are the fastest one's, as a\n"
+    "run keeps it (beside the lattice, the force stages' times are their thread's and \"lattice\" is\n"
+    "the wall clock of the sweep). \"alone\": the same lattice step by\n"
     "itself, timed in turn with them; \"others\": (step - alone) / step, what the coupling adds to\n"
     "the fluid's own step.\n"
     "--table1: the seed's Table 1 side by side: its four meshes (162 to 10242 nodes, Skalak, no\n"
@@ -147,9 +149,9 @@ int bench_step_cmd(int argc, char** argv) {
   }
   if (!sets.empty()) throw UsageError{"bench", "--set goes with --scene SCENE"};
   if (!json)
-    std::printf("%5s %6s %5s %-7s %9s %10s %9s %9s %9s %9s %9s %9s %9s %9s %9s %8s %7s\n", "level", "nodes", "box", "terms",
-                "membr ms", "membr/bare", "spread", "interp", "move", "lattice", "alone", "step ms", "in seq", "overlap",
-                "bare ms", "diag ms", "others");
+    std::printf("%5s %6s %5s %-7s %9s %10s %9s %9s %9s %9s %9s %9s %9s %9s %9s %9s %8s %7s\n", "level", "nodes", "box",
+                "terms", "membr ms", "membr/bare", "spread", "interp", "move", "lattice", "alone", "step ms", "in seq",
+                "overlap", "pipe", "bare ms", "diag ms", "others");
   // Short names for the table; the JSON carries the full ones.
   auto short_name = [](perf::StepTerms t) {
     return t == perf::StepTerms::skalak ? "S" : t == perf::StepTerms::skalak_bending ? "S+b" : "S+b+A+V";
@@ -160,10 +162,11 @@ int bench_step_cmd(int argc, char** argv) {
       const perf::StepBenchResult r = perf::bench_step(l, terms, seconds);
       rs.push_back(r);
       if (!json)
-        std::printf("%5d %6d %4d^3 %-7s %9.3f %9.1f%% %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %8.3f %6.1f%%\n",
+        std::printf("%5d %6d %4d^3 %-7s %9.3f %9.1f%% %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f %8.3f %6.1f%%\n",
                     r.level, r.nodes, r.n, short_name(terms), r.membrane_ms, 100.0 * r.membrane_share, r.spread_ms,
                     r.interpolate_ms, r.move_ms, r.lattice_ms, r.lattice_alone_ms, r.step_ms, r.in_sequence_step_ms,
-                    r.overlapped_step_ms, r.bare_lattice_ms, r.diagnostics_ms, 100.0 * r.non_lattice_fraction);
+                    r.overlapped_step_ms, r.pipelined_step_ms, r.bare_lattice_ms, r.diagnostics_ms,
+                    100.0 * r.non_lattice_fraction);
       std::fflush(stdout);
     }
   if (json) {
@@ -174,11 +177,13 @@ int bench_step_cmd(int argc, char** argv) {
                   "\"membrane_ms\": %.4f, \"spread_ms\": %.4f, \"interpolate_ms\": %.4f, \"move_ms\": %.4f, "
                   "\"lattice_ms\": %.4f, \"step_ms\": %.4f, \"bare_lattice_ms\": %.4f, \"diagnostics_ms\": %.4f, "
                   "\"non_lattice_fraction\": %.4f, \"membrane_share\": %.4f, \"lattice_alone_ms\": %.4f, "
-                  "\"overlapped\": %s, \"in_sequence_step_ms\": %.4f, \"overlapped_step_ms\": %.4f, \"stages\": %s}%s\n",
+                  "\"overlapped\": %s, \"in_sequence_step_ms\": %.4f, \"overlapped_step_ms\": %.4f, "
+                  "\"pipelined_step_ms\": %.4f, \"schedule\": \"%s\", \"stages\": %s}%s\n",
                   r.level, r.nodes, r.n, r.bending() ? "true" : "false", perf::step_terms_name(r.terms), r.steps,
                   r.membrane_ms, r.spread_ms, r.interpolate_ms, r.move_ms, r.lattice_ms, r.step_ms, r.bare_lattice_ms,
                   r.diagnostics_ms, r.non_lattice_fraction, r.membrane_share, r.lattice_alone_ms,
-                  r.overlapped ? "true" : "false", r.in_sequence_step_ms, r.overlapped_step_ms, stages_json(r).c_str(),
+                  r.overlapped ? "true" : "false", r.in_sequence_step_ms, r.overlapped_step_ms, r.pipelined_step_ms,
+                  r.schedule.c_str(), stages_json(r).c_str(),
                   k + 1 < rs.size() ? "," : "");
     }
     std::printf("]\n");

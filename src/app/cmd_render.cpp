@@ -33,7 +33,8 @@ const char* render_usage =
     "              montage: profiles (or 3-D views with --montage-3d) at several t*;\n"
     "              plot: D_xy(t*) and theta(t*); further results files and --reference CSVs\n"
     "              (header t_star,D_xy and/or theta_deg) are overlaid.\n"
-    "  --t         the snapshot time (default: the last); for montage a list (default: 4 times)\n"
+    "  --t         the snapshot time (default: the last); for montage a list (default: 4 times);\n"
+    "              for plot the t* window FROM,TO (default: the whole run)\n"
     "  --out       the figure (default: DIR/VIEW.png next to the results file)\n"
     "  --frames    every snapshot as DIR/frame_00000.png, ... (3d or profile view)\n"
     "  --movie     every snapshot as an H.264 movie; --tstar-per-second (default 1) sets its pace,\n"
@@ -158,6 +159,9 @@ int cmd_render(int argc, char** argv) {
   if ((!frames_dir.empty() || !movie.empty()) && view_name != "3d" && view_name != "profile")
     throw UsageError{"render", "--frames and --movie render every snapshot in --view 3d or profile"};
   if (!references.empty() && view_name != "plot") throw UsageError{"render", "--reference curves go with --view plot"};
+  // A plot's --t is its t* window, so a long run can be drawn over a paper's shorter axis.
+  if (view_name == "plot" && !times.empty() && (times.size() != 2 || !(times[1] > times[0])))
+    throw UsageError{"render", "--t for --view plot is the t* window FROM,TO (two increasing numbers)"};
 
   // Everything is read and checked before anything is drawn or written.
   std::vector<std::unique_ptr<io::ResultsReader>> runs;

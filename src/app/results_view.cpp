@@ -117,6 +117,7 @@ view::Frame figure_frame(const std::vector<const io::ResultsReader*>& runs, cons
     view::PlotOptions po;
     po.width = f.options.width;
     po.height = f.options.height;
+    if (f.times.size() == 2) po.x_min = f.times[0], po.x_max = f.times[1];
     std::vector<view::Series> d, th;
     for (std::size_t k = 0; k < runs.size(); ++k) load_series(*runs[k], label(k), view::series_colour(static_cast<int>(k)), d, th);
     for (const std::string& c : f.references) load_reference_csv(c, d, th);

@@ -24,7 +24,8 @@ void load_reference_csv(const std::string& path, std::vector<view::Series>& d_xy
 // A figure from saved results: what `rbcx render` draws and a recording's [[figure]] asks for.
 struct FigureSpec {
   std::string view = "3d";           // 3d | profile | montage | plot
-  std::vector<double> times;         // snapshot t*; empty: the last (3d, profile) or 4 spread (montage)
+  std::vector<double> times;         // snapshot t*; empty: the last (3d, profile) or 4 spread (montage);
+                                     // plot: {from, to}, the t* window (empty: the whole run)
   view::ViewOptions options;
   bool montage_3d = false;
   std::vector<std::string> labels;   // one per run (plot legends, montage titles)

@@ -101,6 +101,7 @@ void RunOutput::finish(const sim::Regime& regime) {
   writer_->attribute("D_amplitude", regime.D_amplitude);
   writer_->attribute("regime_needs_t_star", regime.needs_t);
   writer_->attribute("regime_why", regime.why);
+  writer_->attribute("regime_since_t_star", regime.since_t);
   writer_->finish();
   io::write_xdmf(xdmf_, std::filesystem::path(h5_).filename().string(), nodes_, triangles_, io::read_snapshot_times(h5_));
 }

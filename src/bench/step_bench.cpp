@@ -69,7 +69,7 @@ StepBenchResult bench_setup(const sim::RunSetup& s, double seconds) {
   using Schedule = sim::Simulation::Schedule;
   run.set_schedule(Schedule::overlapped);
   const bool can_overlap = run.overlapped();
-  // Three kinds of step in turn, batch by batch, so all three see the same memory bandwidth
+  // Four kinds of step in turn, batch by batch, so all four see the same memory bandwidth
   // (on a shared machine it drifts by 10-20% from minute to minute, and "others" is a small
   // difference of two of them): the step with the forces beside the lattice (two or more
   // threads), the step with its stages in sequence, and its lattice step alone (the cell left
@@ -81,15 +81,16 @@ StepBenchResult bench_setup(const sim::RunSetup& s, double seconds) {
     sim::StepTimes parts;
     double wall = 0;
     long steps = 0;
-  } kinds[2];  // in sequence, overlapped
+  } kinds[3];  // in sequence, overlapped, pipelined
+  const Schedule order[3] = {Schedule::in_sequence, Schedule::overlapped, Schedule::pipelined};
   double alone_s = 0;
   long alone_steps = 0, rounds = 0;
   for (Kind& kd : kinds) kd.stage_s.assign(run.stages().size(), 0.0);
   const auto t0 = clock::now();
-  while (since(t0) < 2.0 * seconds || rounds < 2) {
-    for (int o = can_overlap ? 1 : 0; o >= 0; --o) {
+  while (since(t0) < 3.0 * seconds || rounds < 2) {
+    for (int o = can_overlap ? 2 : 0; o >= 0; --o) {
       Kind& kd = kinds[o];
-      run.set_schedule(o ? Schedule::overlapped : Schedule::in_sequence);
+      run.set_schedule(order[o]);
       const sim::StepTimes b = run.times();
       const std::vector<double> st = run.stage_seconds();
       kd.wall += timed(batch, [&] { run.step(); });
@@ -103,8 +104,12 @@ StepBenchResult bench_setup(const sim::RunSetup& s, double seconds) {
   }
   // The run's step is the faster schedule (Schedule::measure keeps it); its parts are reported.
   const auto ms = [](const Kind& kd) { return kd.wall * 1e3 / static_cast<double>(kd.steps); };
-  r.overlapped = can_overlap && ms(kinds[1]) < ms(kinds[0]);
-  const Kind& kd = kinds[r.overlapped ? 1 : 0];
+  int best = 0;
+  for (int o = 1; can_overlap && o < 3; ++o)
+    if (ms(kinds[o]) < ms(kinds[best])) best = o;
+  r.overlapped = best != 0;
+  r.schedule = best == 0 ? "in_sequence" : best == 1 ? "overlapped" : "pipelined";
+  const Kind& kd = kinds[best];
   r.steps = kd.steps;
   const double k = 1e3 / static_cast<double>(kd.steps);
   for (std::size_t i = 0; i < kd.stage_s.size(); ++i) r.stages_ms.emplace_back(run.stages()[i].name, kd.stage_s[i] * k);
@@ -116,6 +121,7 @@ StepBenchResult bench_setup(const sim::RunSetup& s, double seconds) {
   r.step_ms = ms(kd);
   r.in_sequence_step_ms = ms(kinds[0]);
   r.overlapped_step_ms = can_overlap ? ms(kinds[1]) : 0.0;
+  r.pipelined_step_ms = can_overlap ? ms(kinds[2]) : 0.0;
   r.lattice_alone_ms = alone_s * 1e3 / static_cast<double>(alone_steps);
   const auto d0 = clock::now();
   sim::Diagnostics d = run.diagnostics();

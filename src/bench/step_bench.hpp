@@ -29,11 +29,13 @@ struct StepBenchResult {
   // (step_ms - lattice_alone_ms) / step_ms: the share of the step that is not the fluid's,
   // "others" (issue 19's goal: <= 10% at level 3).
   double non_lattice_fraction = 0;
-  // The two schedules of the step (Simulation::Schedule), timed in turn; step_ms and the parts
-  // are the faster one's, as a run keeps it.
-  bool overlapped = false;        // the faster is the forces beside the unforced rows
+  // The three schedules of the step (Simulation::Schedule), timed in turn; step_ms and the
+  // parts are the fastest one's, as a run keeps it.
+  bool overlapped = false;        // the fastest has the forces beside the unforced rows (overlapped or pipelined)
+  std::string schedule = "in_sequence";  // which: "in_sequence", "overlapped" or "pipelined"
   double in_sequence_step_ms = 0; // the stages one after the other
-  double overlapped_step_ms = 0;  // the forces beside the unforced rows (0: one thread)
+  double overlapped_step_ms = 0;  // the forces beside the unforced rows, then all forced rows (0: one thread)
+  double pipelined_step_ms = 0;   // the whole coupled chain on one thread beside the unforced rows (0: one thread)
   double membrane_share = 0;  // membrane_ms / bare_lattice_ms (issue 3's aim: under 5%)
   // ms per step of each stage of the compiled step, by name, in step order (sim/pipeline.hpp).
   std::vector<std::pair<std::string, double>> stages_ms;

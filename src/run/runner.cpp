@@ -112,7 +112,10 @@ void Runner::end(const Outcome& o) {
 }
 
 void Runner::retune(const scene::Scene& sc) {
-  sim_->retune(setup_of(sc, threads_));  // throws, and changes nothing, if it cannot
+  const sim::RunSetup next = setup_of(sc, threads_);
+  const bool same = sim::same_dynamics(sim_->model().setup, next);
+  sim_->retune(next);  // throws, and changes nothing, if it cannot
+  if (!same) regime_since_ = sim_->t_star();
   scene_ = std::make_shared<const scene::Scene>(sc);
   start_segment();
 }
@@ -123,6 +126,7 @@ void Runner::restart(const scene::Scene& sc) {
   sim_ = std::move(fresh);
   scene_ = std::make_shared<const scene::Scene>(sc);
   series_ = {};
+  regime_since_ = 0;
   follow_normal_ = sc.shape != "sphere";
   normal_ = Eigen::Vector3d::Zero();
   next_output_ = next_snapshot_ = 0;
@@ -132,7 +136,14 @@ void Runner::restart(const scene::Scene& sc) {
 }
 
 sim::Regime Runner::regime() const {
-  return sim::classify(series_.t, series_.axis, series_.marker, series_.D);
+  const std::vector<double>& t = series_.t;
+  const auto from = static_cast<std::ptrdiff_t>(std::lower_bound(t.begin(), t.end(), regime_since_ - 1e-9) - t.begin());
+  auto tail = [&](const std::vector<double>& v) {
+    return std::vector<double>(v.begin() + std::min<std::ptrdiff_t>(from, static_cast<std::ptrdiff_t>(v.size())), v.end());
+  };
+  sim::Regime r = sim::classify(tail(t), tail(series_.axis), tail(series_.marker), tail(series_.D));
+  r.since_t = regime_since_;
+  return r;
 }
 
 }  // namespace rbcx::run

@@ -91,7 +91,10 @@ class Runner {
   long samples() const { return next_output_; }
   long snapshots() const { return next_snapshot_; }
   const Series& series() const { return series_; }
+  // The motion since the last live change of the dynamics (a new G, modulus or membrane term;
+  // sim::same_dynamics), or since t* = 0: a cell's regime is a property of one G.
   sim::Regime regime() const;
+  double regime_since() const { return regime_since_; }
 
  private:
   void output(bool snapshot);
@@ -102,6 +105,7 @@ class Runner {
   std::unique_ptr<sim::Simulation> sim_;
   std::vector<Observer*> observers_;
   Series series_;
+  double regime_since_ = 0;  // t* of the last change of the dynamics
   // The disc's normal, followed output by output (sim/orientation.hpp); a sphere has none and
   // its regime is read from the section's axis.
   bool follow_normal_ = true;

@@ -72,6 +72,15 @@ std::string restart_needed(const RunSetup& o, const RunSetup& s) {
   return {};
 }
 
+bool same_dynamics(const RunSetup& a, const RunSetup& b) {
+  const Dimensionless &f = a.flow, &g = b.flow;
+  return f.G == g.G && f.Re == g.Re && f.bending == g.bending && f.spontaneous_curvature == g.spontaneous_curvature &&
+         f.breathing_modulus == g.breathing_modulus && f.radius == g.radius && f.box == g.box && f.tau == g.tau &&
+         a.law == b.law && a.bending_model == b.bending_model && a.C == b.C && a.area_modulus == b.area_modulus &&
+         a.volume_modulus == b.volume_modulus && a.elastic == b.elastic && a.shear == b.shear && a.kernel == b.kernel &&
+         a.collision == b.collision && a.single == b.single;
+}
+
 // A live change: new units and moduli in the same cell and lattice (Model::membrane retuned in
 // place where the same terms stay on, else rebuilt from the mesh), and the stages again.
 void recompile(Model& m, const RunSetup& s) {

@@ -61,6 +61,11 @@ membrane::MembraneParams membrane_params(const RunSetup& s, const LatticeUnits& 
 // fluid (sim/step.hpp, retune). Empty when so, else what differs, for the error.
 std::string restart_needed(const RunSetup& now, const RunSetup& next);
 
+// Whether two setups give the cell the same dynamics (shear rate, Re, moduli, membrane terms,
+// walls): what the regime is classified over runs from the last change that is not so
+// (run::Runner). The marker, the stored slices and the thread count do not count.
+bool same_dynamics(const RunSetup& a, const RunSetup& b);
+
 // The Model of `next` in place, for a setup restart_needed allows: new units, moduli (the
 // membrane's terms retuned in place where the same ones stay on, else built from the mesh),
 // lattice parameters and stages; the cell and its reference stay.

@@ -178,7 +178,7 @@ Regime classify(const Series& t, const Series& theta, const Series& marker, cons
 }
 
 std::string describe(const Regime& r) {
-  char buf[256];
+  char buf[320];
   switch (r.motion) {
     case Motion::tumbling:
       std::snprintf(buf, sizeof buf, "tumbling, period %.3g t* (a 360 deg turn), D %.3f +- %.3f", r.period, r.D_mean,
@@ -199,7 +199,12 @@ std::string describe(const Regime& r) {
       else
         std::snprintf(buf, sizeof buf, "undetermined: %s", r.why.c_str());
   }
-  return buf;
+  std::string out = buf;
+  if (r.since_t > 0) {
+    std::snprintf(buf, sizeof buf, " (since the live change at t* = %.3g)", r.since_t);
+    out += buf;
+  }
+  return out;
 }
 
 }  // namespace rbcx::sim

@@ -30,6 +30,7 @@ struct Regime {
   double D_mean = 0, D_amplitude = 0;  // over the periods measured (half peak-to-peak)
   double needs_t = 0;               // undetermined: about how much longer the run must go (t*); -1: unknown
   std::string why;                  // undetermined: what is not yet seen
+  double since_t = 0;               // t* the samples classified start from (the last change of the dynamics)
 };
 
 // theta_deg in (-90, 90] (the axis has no sign), marker_deg in (-180, 180], D at times t.

@@ -26,8 +26,10 @@ StepTimes Simulation::times() const {
 }
 
 namespace {
-// The measurement of Schedule::measure: warm-up steps, then batches alternating between the two.
-constexpr long trial_warmup = 16, trial_batch = 8, trial_end = trial_warmup + 8 * trial_batch;
+// The measurement of Schedule::measure: warm-up steps, then batches taking the three in turn.
+constexpr long trial_warmup = 16, trial_batch = 8, trial_end = trial_warmup + 12 * trial_batch;
+constexpr Simulation::Schedule trial_order[3] = {Simulation::Schedule::in_sequence, Simulation::Schedule::overlapped,
+                                                 Simulation::Schedule::pipelined};
 }  // namespace
 
 void Simulation::set_schedule(Schedule s) {
@@ -35,26 +37,34 @@ void Simulation::set_schedule(Schedule s) {
   schedule_ = s;
   measuring_ = s == Schedule::measure;
   trial_step_ = 0;
-  trial_seconds_[0] = trial_seconds_[1] = 0.0;
+  for (double& t : trial_seconds_) t = 0.0;
 }
 
-bool Simulation::overlapped() const {
-  if (!can_overlap_) return false;
-  if (schedule_ != Schedule::measure) return schedule_ == Schedule::overlapped;
-  return trial_step_ >= trial_warmup && (trial_step_ - trial_warmup) / trial_batch % 2 == 1;
+Simulation::Schedule Simulation::next_schedule() const {
+  if (!can_overlap_) return Schedule::in_sequence;
+  if (schedule_ != Schedule::measure) return schedule_;
+  if (trial_step_ < trial_warmup) return Schedule::in_sequence;
+  return trial_order[(trial_step_ - trial_warmup) / trial_batch % 3];
 }
 
 void Simulation::step() {
-  const bool over = overlapped();
+  const Schedule how = next_schedule();
   const auto t0 = std::chrono::steady_clock::now();
-  if (over) step_overlapped(model_, state_, work_);
-  else step_in_sequence(model_, state_, work_);
+  switch (how) {
+    case Schedule::overlapped: step_overlapped(model_, state_, work_); break;
+    case Schedule::pipelined: step_pipelined(model_, state_, work_); break;
+    default: step_in_sequence(model_, state_, work_); break;
+  }
   const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   step_seconds_ += dt;
   if (schedule_ == Schedule::measure && can_overlap_) {
-    if (trial_step_ >= trial_warmup) trial_seconds_[over ? 1 : 0] += dt;
-    if (++trial_step_ == trial_end)
-      schedule_ = trial_seconds_[1] < trial_seconds_[0] ? Schedule::overlapped : Schedule::in_sequence;
+    if (trial_step_ >= trial_warmup) trial_seconds_[how == Schedule::in_sequence ? 0 : how == Schedule::overlapped ? 1 : 2] += dt;
+    if (++trial_step_ == trial_end) {
+      int best = 0;
+      for (int k = 1; k < 3; ++k)
+        if (trial_seconds_[k] < trial_seconds_[best]) best = k;
+      schedule_ = trial_order[best];
+    }
   }
 }
 

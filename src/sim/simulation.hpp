@@ -45,15 +45,17 @@ class Simulation {
   void run(long n) {
     for (long k = 0; k < n; ++k) step();
   }
-  // How a step is scheduled: the forces beside the lattice's unforced rows (two or more
-  // threads), or the stages one after the other. Both give the same bits; which is faster
-  // depends on the machine and on how heavy the forces are (issue 19, measured on 2 cores: at
-  // level 3 without bending the overlap was 5% slower, at level 4 with bending 4% faster), so
-  // by default (measure) steps 16 to 79 after the setup or a retune alternate the two in
-  // batches of 8 and the faster one is kept.
-  enum class Schedule { measure, overlapped, in_sequence };
+  // How a step is scheduled (sim/step.hpp): the stages one after the other; the forces beside
+  // the lattice's unforced rows, then a barrier and the forced rows on every thread
+  // (overlapped); or the whole coupled chain, forced rows and interpolation included, on one
+  // thread beside the others' unforced rows (pipelined). The last two need two or more
+  // threads. All three give the same bits; which is fastest depends on the machine, the thread
+  // count and how heavy the forces are (issue 19), so by default (measure) steps 16 to 111
+  // after the setup or a retune take the three in turn in batches of 8 and the fastest is kept.
+  enum class Schedule { measure, overlapped, in_sequence, pipelined };
   void set_schedule(Schedule s);
-  bool overlapped() const;  // how the next step runs
+  Schedule next_schedule() const;  // how the next step runs: in_sequence, overlapped or pipelined
+  bool overlapped() const { return next_schedule() != Schedule::in_sequence; }  // forces beside the lattice
   // One lattice step by itself, with the force field, forced rows and kept velocity the last
   // step left: what the fluid costs in a coupled step, for `rbcx bench step`. The cell does not
   // move, so the run is no longer one of the scene's after this.
@@ -109,7 +111,7 @@ class Simulation {
   Schedule schedule_ = Schedule::measure;
   bool measuring_ = false;    // schedule_ was measure: a retune measures again
   long trial_step_ = 0;       // steps since the measurement began
-  double trial_seconds_[2] = {0, 0};  // in sequence, overlapped
+  double trial_seconds_[3] = {0, 0, 0};  // in sequence, overlapped, pipelined
   double step_seconds_ = 0;  // wall clock of whole steps
 };
 

@@ -137,6 +137,58 @@ void step_overlapped(const Model& m, State& s, Workspace& w) {
   run_timed(m, s, w, lattice_stage + 1, m.stages.size(), t1);
 }
 
+// The whole coupled chain on thread 0 (forces, spreading, the forced rows, interpolation, the
+// move) beside the other threads' unforced rows, with no barrier: nothing in the chain waits
+// for an unforced row, and thread 0 takes unforced rows too once its chain is done. The lattice
+// stage's time is the wall clock of the region, less the interpolation and the move, which are
+// timed on their own.
+void step_pipelined(const Model& m, State& s, Workspace& w) {
+  const auto t0 = clock::now();
+  std::size_t k = 0;
+  while (m.stages[k].kind != StageKind::lattice) ++k;
+  const std::size_t lattice_stage = k;
+  std::exception_ptr failed;
+  double after_seconds = 0;
+  bool swept = false;
+  visit_coupling(s, w, [&](auto& lat, auto& spreader) {
+    typename std::decay_t<decltype(lat)>::SharedStep shared;
+    spreader.plan_rows(s.X, lat);
+    lat.begin_shared_step(shared, lat.threads());
+#pragma omp parallel num_threads(lat.threads())
+    {
+      const int me = omp_get_thread_num();
+      if (me == 0) {
+        try {
+          auto a = clock::now();
+          for (std::size_t i = 0; i < lattice_stage; ++i) {
+            if (m.stages[i].kind == StageKind::spread) spreader.spread_planned(s.X, w.F, lat);
+            else run_stage(m, s, w, m.stages[i].kind);
+            const auto b = clock::now();
+            w.stage_seconds[i] += std::chrono::duration<double>(b - a).count();
+            a = b;
+          }
+          lat.sweep_part(shared, lattice::RowPart::forced, 0);
+          // The forced rows are done: the kept velocity can be read (the other threads sweep
+          // from their own copy of the step's arguments, which this does not touch).
+          lat.end_shared_step(shared);
+          swept = true;
+          const auto b = clock::now();
+          run_timed(m, s, w, lattice_stage + 1, m.stages.size(), b);
+          after_seconds = std::chrono::duration<double>(clock::now() - b).count();
+        } catch (...) {
+          failed = std::current_exception();
+        }
+      }
+      lat.sweep_part(shared, lattice::RowPart::unforced, me);
+    }
+  });
+  // As in sequence: a step whose sweep ran has advanced t*, also when its interpolation found
+  // the coupling blown up.
+  if (swept) s.t_star += m.units.gammadot;
+  if (failed) std::rethrow_exception(failed);
+  w.stage_seconds[lattice_stage] += std::chrono::duration<double>(clock::now() - t0).count() - after_seconds;
+}
+
 void retune(Model& m, State& s, Workspace& w, const RunSetup& next) {
   if (const std::string why = restart_needed(m.setup, next); !why.empty()) throw std::invalid_argument(why);
   // The wall speed first: it validates the Mach number, and nothing has changed if it throws.

@@ -53,6 +53,11 @@ void step_in_sequence(const Model& m, State& s, Workspace& w);
 // stage's time is the wall clock from the step's start to the end of its sweep, the force
 // stages' their own thread's.
 void step_overlapped(const Model& m, State& s, Workspace& w);
+// The same step, bit for bit, with the whole coupled chain on thread 0 (the forces, spreading,
+// the forced rows, interpolation and the move) beside the other threads' unforced rows, and no
+// barrier: thread 0 joins the unforced rows when its chain is done. Of use where the chain is a
+// small part of the step (few threads; on many, the forced rows on one thread would lead).
+void step_pipelined(const Model& m, State& s, Workspace& w);
 
 // A live change (G, Re, bending, law, C, the effect "elasticity"; see restart_needed): the
 // Model re-derived for `next`, the wall speed of the State's fluid set from it, the timers of the

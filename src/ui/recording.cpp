@@ -275,6 +275,10 @@ Recording load_recording(const std::string& path, const std::string& preset) {
         } else {
           f.times.push_back(number(c, *v, "figure.t", 0, 1e5));
         }
+        // A plot's t is its window, so a recording can run on to classify its regime while the
+        // figure keeps the paper's axis.
+        if (f.view == "plot" && (f.times.size() != 2 || !(f.times[1] > f.times[0])))
+          c.fail(v->source(), "figure.t", "for view = \"plot\" is the t* window [from, to], two increasing numbers");
       }
       r.figures.push_back(std::move(f));
     }

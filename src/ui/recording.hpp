@@ -13,7 +13,8 @@
 //   [[set]]      t (t*), and any of: G, theta0_deg, mesh_level, bending, Re (a number or "auto"),
 //                kernel, enable / disable (lists of effects), view = "3d" | "profile",
 //                colour, flow, azimuth, elevation, distance, panel (shown or hidden)
-//   [[figure]]   name, view = "3d" | "profile" | "montage" | "plot", t (a t* or a list), colour,
+//   [[figure]]   name, view = "3d" | "profile" | "montage" | "plot", t (a t* or a list; for a
+//                plot the t* window [from, to], default the whole run), colour,
 //                flow, montage_3d, runs = "all" | "first": rendered from the results at the end
 //                into DIR/NAME.png (the paper's figures)
 #include <optional>

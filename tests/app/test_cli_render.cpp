@@ -82,6 +82,21 @@ TEST_F(Render, PlotOverlaysRunsAndReferenceCurves) {
   EXPECT_THAT(bad.out, HasSubstr("unknown column 'pressure': allowed are D_xy, theta_deg"));
 }
 
+// A plot's --t is its t* window: the whole run's window draws the default figure, a shorter one
+// another (the curves cut at its end, the axis rescaled).
+TEST_F(Render, PlotWindowSetsTheTimeAxis) {
+  auto bytes = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  const fs::path all = dir_ / "plot_all.png", whole = dir_ / "plot_whole.png", part = dir_ / "plot_part.png";
+  ASSERT_EQ(rbcx("render " + h5() + " --view plot --size 320x240 --out " + all.string()).code, 0);
+  ASSERT_EQ(rbcx("render " + h5() + " --view plot --t 0,0.2 --size 320x240 --out " + whole.string()).code, 0);
+  ASSERT_EQ(rbcx("render " + h5() + " --view plot --t 0,0.1 --size 320x240 --out " + part.string()).code, 0);
+  EXPECT_EQ(bytes(all), bytes(whole));
+  EXPECT_NE(bytes(all), bytes(part));
+}
+
 // Bad input: a clear message, a non-zero exit, and no file written (an old figure stays whole).
 TEST_F(Render, BadInputIsAClearErrorAndWritesNothing) {
   const fs::path out = dir_ / "keep.png";
@@ -100,6 +115,8 @@ TEST_F(Render, BadInputIsAClearErrorAndWritesNothing) {
       {h5() + " --size 100000x100000", "--size 100000x100000 is too large", 2},
       {h5() + " --size big", "--size takes WIDTHxHEIGHT", 2},
       {h5() + " --colour pressure", "allowed are none, tension, area, height", 2},
+      {h5() + " --view plot --t 0.1", "--t for --view plot is the t* window FROM,TO", 2},
+      {h5() + " --view plot --t 0.2,0.1", "--t for --view plot is the t* window FROM,TO", 2},
   };
   for (const Case& c : cases) {
     const Result r = rbcx("render " + c.args + " --out " + out.string());

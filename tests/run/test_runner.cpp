@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -161,6 +162,31 @@ TEST(Runner, ALiveChangeKeepsTheOutputTimes) {
     EXPECT_GE(rows.rows[k].t, 0.1 * k - 1e-12) << k;
     EXPECT_LT(rows.rows[k].t - (k > 1 ? dt1 : dt0), 0.1 * k) << k;
   }
+}
+
+// The regime is the motion at one G: a live change of G starts its samples afresh, a change
+// that leaves the dynamics alone (the stored slices) does not.
+TEST(Runner, TheRegimeIsClassifiedSinceTheLastChangeOfTheDynamics) {
+  const scene::Scene sc = tiny("rbcx_runner_regime", {"run.t_end=0.6"});
+  run::Runner r(sc);
+  r.begin();
+  r.run_until(r.steps_at(0.2));
+  r.retune(tiny("rbcx_runner_regime", {"run.t_end=0.6", "effects.disable=[\"flow_field\"]"}));
+  EXPECT_EQ(r.regime_since(), 0.0);
+  r.run_until(r.steps_at(0.3));
+  r.retune(tiny("rbcx_runner_regime", {"run.t_end=0.6", "flow.G=0.002"}));
+  const double since = r.simulation().t_star();
+  EXPECT_GE(since, 0.3 - 1e-12);
+  EXPECT_EQ(r.regime_since(), since);
+  r.run_until(r.end_steps());
+  const sim::Regime g = r.regime();
+  EXPECT_EQ(g.since_t, since);
+  // What it classified: only the samples since the change (a few, so too few to tell).
+  const std::vector<double>& t = r.series().t;
+  const long after = std::count_if(t.begin(), t.end(), [&](double x) { return x >= since - 1e-9; });
+  EXPECT_LT(after, static_cast<long>(t.size()));
+  EXPECT_EQ(g.why, std::to_string(after) + " samples are too few");
+  EXPECT_THAT(sim::describe(g), ::testing::HasSubstr("since the live change at t* = 0.3"));
 }
 
 // A run that blows up ends as failed with the watchdog's reason, and its observers are told.

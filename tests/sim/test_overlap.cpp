@@ -25,9 +25,10 @@ sim::RunSetup setup(int threads, const std::vector<std::string>& extra = {}) {
   return s;
 }
 
-void expect_same_steps(const sim::RunSetup& s, int steps) {
+void expect_same_steps(const sim::RunSetup& s, int steps, sim::Simulation::Schedule how) {
   sim::Simulation overlapped(s), in_sequence(s);
-  overlapped.set_schedule(sim::Simulation::Schedule::overlapped);
+  overlapped.set_schedule(how);
+  ASSERT_EQ(overlapped.next_schedule(), how);
   ASSERT_TRUE(overlapped.overlapped());
   in_sequence.set_schedule(sim::Simulation::Schedule::in_sequence);
   ASSERT_FALSE(in_sequence.overlapped());
@@ -48,12 +49,40 @@ void expect_same_steps(const sim::RunSetup& s, int steps) {
 }  // namespace
 
 TEST(Overlap, TheForcesBesideTheLatticeGiveTheStepInSequenceBitForBit) {
-  for (int threads : {2, 3}) {
-    SCOPED_TRACE(threads);
-    expect_same_steps(setup(threads), 24);
+  using Schedule = sim::Simulation::Schedule;
+  for (Schedule how : {Schedule::overlapped, Schedule::pipelined}) {
+    SCOPED_TRACE(how == Schedule::overlapped ? "overlapped" : "pipelined");
+    for (int threads : {2, 3}) {
+      SCOPED_TRACE(threads);
+      expect_same_steps(setup(threads), 24, how);
+    }
+    SCOPED_TRACE("single precision, 2-point kernel");
+    expect_same_steps(setup(2, {"domain.precision=\"single\"", "domain.kernel=\"2-point\""}), 24, how);
   }
-  SCOPED_TRACE("single precision, 2-point kernel");
-  expect_same_steps(setup(2, {"domain.precision=\"single\"", "domain.kernel=\"2-point\""}), 24);
+}
+
+// A blow-up found by the interpolation stops the pipelined step as it stops the sequence: the
+// same exception, the same step in it, the same t* afterwards.
+TEST(Overlap, APipelinedStepReportsABlowUpAsTheSequenceDoes) {
+  // A membrane far too stiff for the explicit coupling (ABlowUpEndsTheRunWithTheReason's case).
+  const std::vector<std::string> stiff = {"flow.G=0.000002", "flow.Re=0.009"};
+  auto blow_up = [&](sim::Simulation::Schedule how) {
+    sim::Simulation run(setup(2, stiff));
+    run.set_schedule(how);
+    for (int k = 0; k < 200; ++k) {
+      try {
+        run.step();
+      } catch (const sim::Instability& e) {
+        return std::make_pair(std::string(e.what()), run.t_star());
+      }
+    }
+    return std::make_pair(std::string("no blow-up"), run.t_star());
+  };
+  const auto seq = blow_up(sim::Simulation::Schedule::in_sequence);
+  ASSERT_NE(seq.first, "no blow-up");
+  const auto pipe = blow_up(sim::Simulation::Schedule::pipelined);
+  EXPECT_EQ(pipe.first, seq.first);
+  EXPECT_EQ(pipe.second, seq.second);
 }
 
 TEST(Overlap, OneThreadRunsTheStagesInSequence) {
@@ -63,22 +92,27 @@ TEST(Overlap, OneThreadRunsTheStagesInSequence) {
   EXPECT_FALSE(one.overlapped());
 }
 
-// By default the first steps try both schedules in turn and keep one; the run is the same bit
-// for bit as one that never overlaps, through the trial and after it.
-TEST(Overlap, TheMeasuredScheduleTriesBothAndKeepsOne) {
+// By default the first steps try the three schedules in turn and keep one; the run is the same
+// bit for bit as one that never overlaps, through the trial and after it.
+TEST(Overlap, TheMeasuredScheduleTriesAllThreeAndKeepsOne) {
+  using Schedule = sim::Simulation::Schedule;
   const sim::RunSetup s = setup(2);
   sim::Simulation measured(s), in_sequence(s);
-  in_sequence.set_schedule(sim::Simulation::Schedule::in_sequence);
-  int overlapped_steps = 0;
-  for (int k = 0; k < 100; ++k) {
-    if (k < 80) overlapped_steps += measured.overlapped();
+  in_sequence.set_schedule(Schedule::in_sequence);
+  int tried[3] = {0, 0, 0};
+  for (int k = 0; k < 130; ++k) {
+    if (k < 112) ++tried[static_cast<int>(measured.next_schedule() == Schedule::overlapped) +
+                       2 * static_cast<int>(measured.next_schedule() == Schedule::pipelined)];
     measured.step();
     in_sequence.step();
   }
-  EXPECT_EQ(overlapped_steps, 32);  // four batches of eight of the 64 measured steps
-  const bool kept = measured.overlapped();
+  EXPECT_EQ(tried[0], 16 + 32);  // the warm-up, then four batches of eight of each of the 96 measured steps
+  EXPECT_EQ(tried[1], 32);
+  EXPECT_EQ(tried[2], 32);
+  const Schedule kept = measured.next_schedule();
+  EXPECT_NE(kept, Schedule::measure);
   measured.step();
-  EXPECT_EQ(measured.overlapped(), kept);  // decided: no more switching
+  EXPECT_EQ(measured.next_schedule(), kept);  // decided: no more switching
   in_sequence.step();
   EXPECT_TRUE((measured.positions().array() == in_sequence.positions().array()).all());
   EXPECT_TRUE(measured.save().populations == in_sequence.save().populations);

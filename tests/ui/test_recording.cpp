@@ -53,6 +53,11 @@ TEST(Recording, BadInputNamesFileLineAndKey) {
   EXPECT_THAT(error_of(ok, "fast"), HasSubstr("no preset 'fast' (it defines none)"));
   EXPECT_THAT(error_of(ok + "[preset.quick]\ncell.mesh_level = 2\n", "full"), HasSubstr("it defines quick"));
   EXPECT_THAT(error_of("scene = 3 4\n"), HasSubstr("rec.toml:1:"));
+  // A plot's t is its t* window: two increasing numbers.
+  const std::string plot = ok + "[[figure]]\nname = \"p\"\nview = \"plot\"\n";
+  EXPECT_EQ(error_of(plot + "t = [0, 8]\n"), "");
+  EXPECT_THAT(error_of(plot + "t = 8\n"), HasSubstr("rec.toml:6:5: figure.t for view = \"plot\" is the t* window [from, to]"));
+  EXPECT_THAT(error_of(plot + "t = [8, 2]\n"), HasSubstr("figure.t for view = \"plot\" is the t* window"));
 }
 
 TEST(Recording, OverridesBecomeSceneSettings) {
