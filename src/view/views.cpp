@@ -462,12 +462,20 @@ Frame view_plot(const std::vector<Series>& d, const std::vector<Series>& th, con
         if (pl.point.size() >= 2) p.overlay.lines.push_back(pl);
         pl.point.clear();
       };
+      // A curve that crosses the window's left or right edge (a t* window shorter than the run)
+      // starts or ends on it, at the value interpolated there, not at the last sample inside.
+      auto at_edge = [&](std::size_t i, double xe) {
+        const double w = (xe - s.x[i - 1]) / (s.x[i] - s.x[i - 1]), y = s.y[i - 1] + w * (s.y[i] - s.y[i - 1]);
+        if (std::isfinite(y) && y >= y0 && y <= y1) pl.point.push_back(a.to_pixel(xe, y));
+      };
       for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
         const bool in = s.x[i] >= x0 && s.x[i] <= x1 && s.y[i] >= y0 && s.y[i] <= y1 && std::isfinite(s.y[i]);
         if (!in) {
+          if (!pl.point.empty() && s.x[i] > x1 && s.x[i - 1] <= x1) at_edge(i, x1);
           flush();
           continue;
         }
+        if (pl.point.empty() && i > 0 && s.x[i - 1] < x0 && s.x[i] > x0) at_edge(i, x0);
         pl.point.push_back(a.to_pixel(s.x[i], s.y[i]));
       }
       flush();

@@ -90,6 +90,26 @@ TEST(Plot, SeriesPointsMapThroughTheAxes) {
   }
 }
 
+// A t* window shorter than the series: the curve runs to the window's edges, with the values
+// interpolated there (not to the last sample inside, short of the edge).
+TEST(Plot, ACurveCrossingTheWindowEndsOnItsEdges) {
+  Series s{"run", {0, 1, 2, 3}, {0.1, 0.2, 0.3, 0.4}, series_colour(0), false};
+  PlotOptions o;
+  o.x_min = 0.5;
+  o.x_max = 2.5;
+  o.y_min[0] = 0;
+  o.y_max[0] = 0.5;
+  std::vector<Axes> axes;
+  const Frame f = view_plot({s}, {}, o, &axes);
+  const Polyline2* curve = nullptr;
+  for (const Polyline2& l : f.panels[0].overlay.lines)
+    if (l.point.size() > 2) curve = &l;
+  ASSERT_NE(curve, nullptr);
+  ASSERT_EQ(curve->point.size(), 4u);  // 0.5 (edge), 1, 2, 2.5 (edge)
+  EXPECT_LT((curve->point.front() - axes[0].to_pixel(0.5, 0.15)).norm(), 1e-3);
+  EXPECT_LT((curve->point.back() - axes[0].to_pixel(2.5, 0.35)).norm(), 1e-3);
+}
+
 // A montage shares one colour scale: the unstretched panel (tension only round-off) shows the
 // same range as the stretched one, and the bar says the scale is shared (issue 17's finding).
 TEST(Montage, PanelsShareOneColourScale) {
