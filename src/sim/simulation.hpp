@@ -4,8 +4,6 @@
 // goes), with the choice of schedule for the step. The run loop, the session, the benchmarks
 // and the tests drive this; the step itself is the free functions of sim/step.hpp.
 #include <stdexcept>
-#include <string>
-#include <variant>
 #include <vector>
 
 #include "sim/measure.hpp"
