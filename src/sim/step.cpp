@@ -84,6 +84,28 @@ void run_timed(const Model& m, State& s, Workspace& w, std::size_t from, std::si
     t0 = t1;
   }
 }
+
+// Where the lattice stage sits in the model's stage list: the force stages come before it.
+std::size_t lattice_stage_of(const Model& m) {
+  std::size_t k = 0;
+  while (m.stages[k].kind != StageKind::lattice) ++k;
+  return k;
+}
+
+// The force stages and the planned spreading (the stages before the lattice), each timed, as
+// thread 0 runs them beside the other threads' unforced rows in both shared schedules.
+template <class Lattice, class Spreader>
+void force_stages_planned(const Model& m, State& s, Workspace& w, std::size_t lattice_stage, Lattice& lat,
+                          Spreader& spreader) {
+  auto a = clock::now();
+  for (std::size_t i = 0; i < lattice_stage; ++i) {
+    if (m.stages[i].kind == StageKind::spread) spreader.spread_planned(s.X, w.F, lat);
+    else run_stage(m, s, w, m.stages[i].kind);
+    const auto b = clock::now();
+    w.stage_seconds[i] += std::chrono::duration<double>(b - a).count();
+    a = b;
+  }
+}
 }  // namespace
 
 Workspace::Workspace(const Model& m)
@@ -98,9 +120,7 @@ void step_in_sequence(const Model& m, State& s, Workspace& w) { run_timed(m, s, 
 // lattice run as in sequence.
 void step_overlapped(const Model& m, State& s, Workspace& w) {
   const auto t0 = clock::now();
-  std::size_t k = 0;
-  while (m.stages[k].kind != StageKind::lattice) ++k;
-  const std::size_t lattice_stage = k;
+  const std::size_t lattice_stage = lattice_stage_of(m);
   std::exception_ptr failed;
   visit_coupling(s, w, [&](auto& lat, auto& spreader) {
     typename std::decay_t<decltype(lat)>::SharedStep shared;
@@ -112,14 +132,7 @@ void step_overlapped(const Model& m, State& s, Workspace& w) {
       if (me == 0) {
         // An exception may not leave the region: kept, and thrown after it.
         try {
-          auto a = clock::now();
-          for (std::size_t i = 0; i < lattice_stage; ++i) {
-            if (m.stages[i].kind == StageKind::spread) spreader.spread_planned(s.X, w.F, lat);
-            else run_stage(m, s, w, m.stages[i].kind);
-            const auto b = clock::now();
-            w.stage_seconds[i] += std::chrono::duration<double>(b - a).count();
-            a = b;
-          }
+          force_stages_planned(m, s, w, lattice_stage, lat, spreader);
         } catch (...) {
           failed = std::current_exception();
         }
@@ -144,9 +157,7 @@ void step_overlapped(const Model& m, State& s, Workspace& w) {
 // timed on their own.
 void step_pipelined(const Model& m, State& s, Workspace& w) {
   const auto t0 = clock::now();
-  std::size_t k = 0;
-  while (m.stages[k].kind != StageKind::lattice) ++k;
-  const std::size_t lattice_stage = k;
+  const std::size_t lattice_stage = lattice_stage_of(m);
   std::exception_ptr failed;
   double after_seconds = 0;
   bool swept = false;
@@ -159,14 +170,7 @@ void step_pipelined(const Model& m, State& s, Workspace& w) {
       const int me = omp_get_thread_num();
       if (me == 0) {
         try {
-          auto a = clock::now();
-          for (std::size_t i = 0; i < lattice_stage; ++i) {
-            if (m.stages[i].kind == StageKind::spread) spreader.spread_planned(s.X, w.F, lat);
-            else run_stage(m, s, w, m.stages[i].kind);
-            const auto b = clock::now();
-            w.stage_seconds[i] += std::chrono::duration<double>(b - a).count();
-            a = b;
-          }
+          force_stages_planned(m, s, w, lattice_stage, lat, spreader);
           lat.sweep_part(shared, lattice::RowPart::forced, 0);
           // The forced rows are done: the kept velocity can be read (the other threads sweep
           // from their own copy of the step's arguments, which this does not touch).

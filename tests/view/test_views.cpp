@@ -68,21 +68,37 @@ TEST(Plot, NiceTicksAreRoundAndCoverTheRange) {
   EXPECT_TRUE(nice_ticks(1, 1, 5).empty());
 }
 
-// Every vertex of a known series is drawn where the axes say it is.
-TEST(Plot, SeriesPointsMapThroughTheAxes) {
-  Series s{"run", {0, 1, 2, 3}, {0.1, 0.2, 0.3, 0.4}, series_colour(0), false};
+namespace {
+// A straight series y = 0.1 (t + 1) over t = 0..3, plotted over the t* window [x_min, x_max]
+// with y from 0 to 0.5; the axes it used go to *axes.
+Frame plot_ramp(double x_min, double x_max, std::vector<Axes>* axes) {
+  const Series s{"run", {0, 1, 2, 3}, {0.1, 0.2, 0.3, 0.4}, series_colour(0), false};
   PlotOptions o;
-  o.x_min = 0;
-  o.x_max = 3;
+  o.x_min = x_min;
+  o.x_max = x_max;
   o.y_min[0] = 0;
   o.y_max[0] = 0.5;
-  std::vector<Axes> axes;
-  const Frame f = view_plot({s}, {}, o, &axes);
-  ASSERT_EQ(axes.size(), 2u);
+  return view_plot({s}, {}, o, axes);
+}
+
+// The curve of a plot of one series: the overlay's line with the most points (axes and ticks
+// have two).
+const Polyline2* the_curve(const Frame& f) {
   const Polyline2* curve = nullptr;
   for (const Polyline2& l : f.panels[0].overlay.lines)
-    if (l.point.size() == 4) curve = &l;
+    if (l.point.size() > 2 && (!curve || l.point.size() > curve->point.size())) curve = &l;
+  return curve;
+}
+}  // namespace
+
+// Every vertex of a known series is drawn where the axes say it is.
+TEST(Plot, SeriesPointsMapThroughTheAxes) {
+  std::vector<Axes> axes;
+  const Frame f = plot_ramp(0, 3, &axes);
+  ASSERT_EQ(axes.size(), 2u);
+  const Polyline2* curve = the_curve(f);
   ASSERT_NE(curve, nullptr);
+  ASSERT_EQ(curve->point.size(), 4u);
   for (int k = 0; k < 4; ++k) {
     const Eigen::Vector2f expect(axes[0].min.x() + (axes[0].max.x() - axes[0].min.x()) * k / 3.0f,
                                  axes[0].max.y() - (axes[0].max.y() - axes[0].min.y()) * (0.1f * (k + 1)) / 0.5f);
@@ -93,17 +109,9 @@ TEST(Plot, SeriesPointsMapThroughTheAxes) {
 // A t* window shorter than the series: the curve runs to the window's edges, with the values
 // interpolated there (not to the last sample inside, short of the edge).
 TEST(Plot, ACurveCrossingTheWindowEndsOnItsEdges) {
-  Series s{"run", {0, 1, 2, 3}, {0.1, 0.2, 0.3, 0.4}, series_colour(0), false};
-  PlotOptions o;
-  o.x_min = 0.5;
-  o.x_max = 2.5;
-  o.y_min[0] = 0;
-  o.y_max[0] = 0.5;
   std::vector<Axes> axes;
-  const Frame f = view_plot({s}, {}, o, &axes);
-  const Polyline2* curve = nullptr;
-  for (const Polyline2& l : f.panels[0].overlay.lines)
-    if (l.point.size() > 2) curve = &l;
+  const Frame f = plot_ramp(0.5, 2.5, &axes);
+  const Polyline2* curve = the_curve(f);
   ASSERT_NE(curve, nullptr);
   ASSERT_EQ(curve->point.size(), 4u);  // 0.5 (edge), 1, 2, 2.5 (edge)
   EXPECT_LT((curve->point.front() - axes[0].to_pixel(0.5, 0.15)).norm(), 1e-3);
