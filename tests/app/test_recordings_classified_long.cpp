@@ -1,5 +1,5 @@
 // Every shipped recording runs long enough to be classified (issue 15; label `long`, on demand:
-// about 40 minutes on 2 cores, frames and movies included). Each recording plays at its quick
+// about 35 minutes on one core, frames and movies included). Each recording plays at its quick
 // preset, as `rbcx play` would, and every cell it writes (results.h5, results_2.h5, ... for side
 // by side variants) must end with the regime the recording is made to show. The quick preset is
 // the one a user plays first; the full ones run the same timeline on finer meshes (hours).
