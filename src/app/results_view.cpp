@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "scene/scene.hpp"
+
 namespace rbcx::app {
 
 view::Snapshot load_snapshot(const io::ResultsReader& r, std::size_t k) {
@@ -103,14 +105,42 @@ std::size_t snapshot_index(const io::ResultsReader& r, const std::vector<double>
   if (r.snapshot_times().empty()) throw std::runtime_error(r.path() + ": no snapshots to show");
   return r.snapshot_times().size() - 1;
 }
+
+
+// What tells overlaid runs apart, in the order a legend names it: G first, then the mesh, the
+// resolution, the kernel and the model. The scene stored with the run has all of them; a file
+// without one (or with one this version cannot read) still has the numeric attributes.
+std::vector<view::Trait> run_traits(const io::ResultsReader& r) {
+  auto num = [](const char* fmt, double v) {
+    char b[48];
+    std::snprintf(b, sizeof b, fmt, v);
+    return std::string(b);
+  };
+  std::vector<view::Trait> t = {{"G =", num("%.4g", r.attribute("G"))}};
+  if (r.has_attribute("mesh_level")) t.push_back({"level", num("%.0f", r.attribute("mesh_level"))});
+  if (r.has_attribute("R_lattice")) t.push_back({"R =", num("%.3g", r.attribute("R_lattice"))});
+  try {
+    const scene::Scene s = scene::parse(r.text_attribute("scene_toml"), r.path());
+    t.push_back({"", s.kernel});
+    t.push_back({"", s.law});
+    t.push_back({"C =", num("%g", s.C)});
+    t.push_back({"bending", num("%g", s.bending)});
+    t.push_back({"theta0 =", num("%g", s.theta0_deg)});
+    t.push_back({"Re =", num("%.3g", s.Re)});
+  } catch (const std::exception&) {
+    if (r.has_attribute("theta0_deg")) t.push_back({"theta0 =", num("%g", r.attribute("theta0_deg"))});
+  }
+  return t;
+}
 }  // namespace
 
 view::Frame figure_frame(const std::vector<const io::ResultsReader*>& runs, const FigureSpec& f) {
+  std::vector<std::vector<view::Trait>> traits;
+  for (const io::ResultsReader* run : runs) traits.push_back(run_traits(*run));
+  const std::vector<std::string> told = view::overlay_labels(traits);
   auto label = [&](std::size_t k) {
     if (k < f.labels.size() && !f.labels[k].empty()) return f.labels[k];
-    char b[64];
-    std::snprintf(b, sizeof b, "G = %.4g", runs[k]->attribute("G"));
-    return std::string(runs.size() > 1 ? b : "");
+    return runs.size() > 1 ? told[k] : std::string();
   };
   const io::ResultsReader& r = *runs.front();
   if (f.view == "plot") {

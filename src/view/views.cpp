@@ -496,4 +496,22 @@ Frame view_plot(const std::vector<Series>& d, const std::vector<Series>& th, con
   return f;
 }
 
+std::vector<std::string> overlay_labels(const std::vector<std::vector<Trait>>& runs) {
+  std::vector<std::string> out(runs.size());
+  if (runs.empty()) return out;
+  const std::vector<Trait>& first = runs.front();
+  for (std::size_t t = 0; t < first.size(); ++t) {
+    bool differs = false;
+    for (const std::vector<Trait>& r : runs) differs = differs || t >= r.size() || r[t].second != first[t].second;
+    if (t > 0 && !differs) continue;
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      if (t >= runs[k].size()) continue;
+      const Trait& tr = runs[k][t];
+      if (!out[k].empty()) out[k] += ", ";
+      out[k] += tr.first.empty() ? tr.second : tr.first + " " + tr.second;
+    }
+  }
+  return out;
+}
+
 }  // namespace rbcx::view

@@ -81,4 +81,11 @@ std::vector<double> nice_ticks(double a, double b, int target);
 // The colour of run k in overlays (a qualitative palette).
 Rgba series_colour(int k);
 
+// Legend labels of overlaid runs. Each run lists its traits as (name, value text), in the same
+// order for every run; a label names the first trait always (the run's G) and every other trait
+// whose value is not the same in all runs, so two runs at one G but different meshes read apart
+// ("G = 0.0025, level 3" beside "G = 0.0025, level 4") and traits shared by all are left out.
+using Trait = std::pair<std::string, std::string>;
+std::vector<std::string> overlay_labels(const std::vector<std::vector<Trait>>& runs);
+
 }  // namespace rbcx::view

@@ -155,3 +155,22 @@ TEST(Montage, PanelsShareOneColourScale) {
   for (const Text2& x : g.panels[0].overlay.texts) two = two || x.text == "2";
   EXPECT_TRUE(two);
 }
+
+// Overlaid runs' legend: G always, and whatever else tells them apart; what all share is left out.
+TEST(OverlayLabels, NameGAndOnlyTheTraitsThatDiffer) {
+  const std::vector<Trait> l3 = {{"G =", "0.0025"}, {"level", "3"}, {"", "4-point"}, {"theta0 =", "45"}};
+  const std::vector<Trait> l4 = {{"G =", "0.0025"}, {"level", "4"}, {"", "4-point"}, {"theta0 =", "45"}};
+  const std::vector<Trait> g = {{"G =", "0.005"}, {"level", "4"}, {"", "2-point"}, {"theta0 =", "45"}};
+  EXPECT_EQ(overlay_labels({l3, l4}), (std::vector<std::string>{"G = 0.0025, level 3", "G = 0.0025, level 4"}));
+  EXPECT_EQ(overlay_labels({l4, g}), (std::vector<std::string>{"G = 0.0025, 4-point", "G = 0.005, 2-point"}));
+  EXPECT_EQ(overlay_labels({l3, l4, g}),
+            (std::vector<std::string>{"G = 0.0025, level 3, 4-point", "G = 0.0025, level 4, 4-point",
+                                      "G = 0.005, level 4, 2-point"}));
+  // Identical runs still read as their G; one run gets its G too (the caller may drop it).
+  EXPECT_EQ(overlay_labels({l3, l3}), (std::vector<std::string>{"G = 0.0025", "G = 0.0025"}));
+  EXPECT_EQ(overlay_labels({g}), (std::vector<std::string>{"G = 0.005"}));
+  EXPECT_TRUE(overlay_labels({}).empty());
+  // A run that lacks a trait the others have (an older results file) differs in it.
+  const std::vector<Trait> old = {{"G =", "0.0025"}, {"level", "3"}};
+  EXPECT_EQ(overlay_labels({l3, old}), (std::vector<std::string>{"G = 0.0025, 4-point, theta0 = 45", "G = 0.0025"}));
+}
