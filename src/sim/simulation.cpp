@@ -30,6 +30,8 @@ namespace {
 constexpr long trial_warmup = 16, trial_batch = 8, trial_end = trial_warmup + 12 * trial_batch;
 constexpr Simulation::Schedule trial_order[3] = {Simulation::Schedule::in_sequence, Simulation::Schedule::overlapped,
                                                  Simulation::Schedule::pipelined};
+// Which of trial_order a measured step (past the warm-up) belongs to.
+constexpr int trial_slot(long step) { return static_cast<int>((step - trial_warmup) / trial_batch % 3); }
 }  // namespace
 
 void Simulation::set_schedule(Schedule s) {
@@ -44,7 +46,7 @@ Simulation::Schedule Simulation::next_schedule() const {
   if (!can_overlap_) return Schedule::in_sequence;
   if (schedule_ != Schedule::measure) return schedule_;
   if (trial_step_ < trial_warmup) return Schedule::in_sequence;
-  return trial_order[(trial_step_ - trial_warmup) / trial_batch % 3];
+  return trial_order[trial_slot(trial_step_)];
 }
 
 void Simulation::step() {
@@ -58,7 +60,7 @@ void Simulation::step() {
   const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   step_seconds_ += dt;
   if (schedule_ == Schedule::measure && can_overlap_) {
-    if (trial_step_ >= trial_warmup) trial_seconds_[how == Schedule::in_sequence ? 0 : how == Schedule::overlapped ? 1 : 2] += dt;
+    if (trial_step_ >= trial_warmup) trial_seconds_[trial_slot(trial_step_)] += dt;
     if (++trial_step_ == trial_end) {
       int best = 0;
       for (int k = 1; k < 3; ++k)
