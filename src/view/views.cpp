@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <stdexcept>
 
@@ -415,6 +416,58 @@ Frame view_montage(const std::vector<Snapshot>& shots, const ViewOptions& o, boo
   return f;
 }
 
+namespace {
+// The labelled series' legend, in the corner of the axes that the curves drawn so far (lines
+// and discs from first_line, first_disc on) cross least, counted in points every half text size: top right unless data lie there, then
+// top left, bottom right, bottom left. Its size is estimated from the labels' lengths (about
+// half the text size per character).
+void draw_legend(const Layer2& l, Layer2& out, const Axes& a, const std::vector<Series>& series, float size,
+                 std::size_t first_line, std::size_t first_disc) {
+  std::vector<const Series*> shown;
+  std::size_t chars = 0;
+  for (const Series& s : series)
+    if (!s.label.empty()) shown.push_back(&s), chars = std::max(chars, s.label.size());
+  if (shown.empty()) return;
+  const float w = 3.2f * size + 0.47f * size * static_cast<float>(chars), h = 1.1f * size * shown.size() + 0.4f * size;
+  const float mx = 0.5f * size, my = 0.4f * size;  // from the axes' edges
+  const Eigen::Vector2f corners[4] = {{a.max.x() - mx - w, a.min.y() + my},
+                                      {a.min.x() + mx, a.min.y() + my},
+                                      {a.max.x() - mx - w, a.max.y() - my - h},
+                                      {a.min.x() + mx, a.max.y() - my - h}};
+  int best = 0;
+  std::size_t best_count = std::numeric_limits<std::size_t>::max();
+  for (int c = 0; c < 4; ++c) {
+    const Eigen::Vector2f lo = corners[c], hi = lo + Eigen::Vector2f(w, h);
+    auto inside = [&](const Eigen::Vector2f& q) { return q.x() >= lo.x() && q.x() <= hi.x() && q.y() >= lo.y() && q.y() <= hi.y(); };
+    // Along each segment every half text size: a jump of theta from -90 to 90 deg is one
+    // segment across the whole panel.
+    std::size_t count = 0;
+    for (std::size_t i = first_line; i < l.lines.size(); ++i) {
+      const std::vector<Eigen::Vector2f>& pts = l.lines[i].point;
+      for (std::size_t j = 0; j < pts.size(); ++j) {
+        count += inside(pts[j]);
+        if (j == 0) continue;
+        const int n = static_cast<int>((pts[j] - pts[j - 1]).norm() / (0.5f * size));
+        for (int m = 1; m < n; ++m) count += inside(pts[j - 1] + (pts[j] - pts[j - 1]) * (float(m) / float(n)));
+      }
+    }
+    for (std::size_t i = first_disc; i < l.discs.size(); ++i) count += inside(l.discs[i].centre);
+    if (count < best_count) best = c, best_count = count;
+  }
+  // On a white box that veils what it covers (out is drawn after the curves), each entry a
+  // stroke of the series' colour at the right and its label right-aligned before it.
+  out.rects.push_back({corners[best] - Eigen::Vector2f(0, 0.2f * size), corners[best] + Eigen::Vector2f(w, h - 0.2f * size),
+                       Rgba{1, 1, 1, 0.8f}, true});
+  Eigen::Vector2f at(corners[best].x() + w, corners[best].y());
+  for (const Series* s : shown) {
+    out.lines.push_back({{at - Eigen::Vector2f(2.2f * size, -0.5f * size), at - Eigen::Vector2f(0.4f * size, -0.5f * size)},
+                         s->colour, 2.2f, false});
+    out.texts.push_back({at - Eigen::Vector2f(2.7f * size, 0), s->label, ink, 0.85f * size, Align::right});
+    at.y() += 1.1f * size;
+  }
+}
+}  // namespace
+
 Frame view_plot(const std::vector<Series>& d, const std::vector<Series>& th, const PlotOptions& o, std::vector<Axes>* out) {
   Frame f;
   f.width = o.width;
@@ -424,6 +477,9 @@ Frame view_plot(const std::vector<Series>& d, const std::vector<Series>& th, con
   const float size = text_size(o.height);
   const std::vector<Series>* sets[2] = {&d, &th};
   const char* ylabels[2] = {"D_xy", "theta (deg)"};
+  // The legends: a second layer over the same rectangle, drawn after the curves.
+  Panel legends;
+  legends.max = p.max;
   // Shared t* range over every series.
   double x0 = o.x_min, x1 = o.x_max;
   if (std::isnan(x0) || std::isnan(x1)) {
@@ -454,7 +510,7 @@ Frame view_plot(const std::vector<Series>& d, const std::vector<Series>& th, con
     Axes a{Eigen::Vector2f(left, ty), Eigen::Vector2f(right, ty + panel_h), x0, x1, y0, y1};
     if (out) out->push_back(a);
     draw_axes(p.overlay, a, k == 1 ? "t* = gammadot t" : "", ylabels[k], size);
-    float legend_y = a.min.y() + 0.4f * size;
+    const std::size_t first_line = p.overlay.lines.size(), first_disc = p.overlay.discs.size();
     for (const Series& s : *sets[k]) {
       // Clip to the axes by splitting the curve where it leaves them.
       Polyline2 pl{{}, s.colour, s.reference ? 1.6f : 2.2f, false};
@@ -483,16 +539,11 @@ Frame view_plot(const std::vector<Series>& d, const std::vector<Series>& th, con
         for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i)
           if (s.x[i] >= x0 && s.x[i] <= x1 && s.y[i] >= y0 && s.y[i] <= y1)
             p.overlay.discs.push_back({a.to_pixel(s.x[i], s.y[i]), 0.18f * size, s.colour});
-      if (!s.label.empty()) {
-        const Eigen::Vector2f at(a.max.x() - 0.5f * size, legend_y);
-        p.overlay.lines.push_back({{at - Eigen::Vector2f(2.2f * size, -0.5f * size), at - Eigen::Vector2f(0.4f * size, -0.5f * size)},
-                                   s.colour, 2.2f, false});
-        p.overlay.texts.push_back({at - Eigen::Vector2f(2.7f * size, 0), s.label, ink, 0.85f * size, Align::right});
-        legend_y += 1.1f * size;
-      }
     }
+    draw_legend(p.overlay, legends.overlay, a, *sets[k], size, first_line, first_disc);
   }
   f.panels.push_back(std::move(p));
+  f.panels.push_back(std::move(legends));
   return f;
 }
 

@@ -174,3 +174,40 @@ TEST(OverlayLabels, NameGAndOnlyTheTraitsThatDiffer) {
   const std::vector<Trait> old = {{"G =", "0.0025"}, {"level", "3"}};
   EXPECT_EQ(overlay_labels({l3, old}), (std::vector<std::string>{"G = 0.0025, 4-point, theta0 = 45", "G = 0.0025"}));
 }
+
+// The legend goes to the corner the curves leave free: top right for a falling curve, another
+// corner for a rising one, which runs through the top right.
+TEST(Plot, TheLegendAvoidsTheCurves) {
+  auto legend_of = [](bool rising) {
+    Series s{"a run", {}, {}, series_colour(0), false};
+    for (int i = 0; i <= 100; ++i) {
+      s.x.push_back(0.1 * i);
+      s.y.push_back(rising ? 0.01 * i : 1.0 - 0.01 * i);
+    }
+    std::vector<Axes> axes;
+    const Frame f = view_plot({s}, {s}, PlotOptions{}, &axes);
+    for (const Panel& p : f.panels)
+      for (const Text2& t : p.overlay.texts)
+        if (t.text == "a run") return std::pair{t.at, axes[0]};
+    ADD_FAILURE() << "no legend entry";
+    return std::pair{Eigen::Vector2f(0, 0), axes[0]};
+  };
+  const auto [fall, a] = legend_of(false);
+  const float mid_x = 0.5f * (a.min.x() + a.max.x()), mid_y = 0.5f * (a.min.y() + a.max.y());
+  EXPECT_GT(fall.x(), mid_x);  // top right, as every legend was before
+  EXPECT_LT(fall.y(), mid_y);
+  const auto [rise, b] = legend_of(true);
+  EXPECT_LT(rise.x(), mid_x);  // the next free corner in order: top left
+  EXPECT_LT(rise.y(), mid_y);
+  // The legend is a layer of its own after the curves', on a filled box round its entries.
+  Series s{"a run", {0, 1}, {0, 1}, series_colour(0), false};
+  const Frame f = view_plot({s}, {}, PlotOptions{});
+  ASSERT_EQ(f.panels.size(), 2u);
+  const Layer2& top = f.panels[1].overlay;
+  ASSERT_EQ(top.texts.size(), 1u);
+  ASSERT_EQ(top.rects.size(), 1u);
+  EXPECT_TRUE(top.rects[0].filled);
+  const Eigen::Vector2f at = top.texts[0].at;
+  EXPECT_TRUE(at.x() > top.rects[0].min.x() && at.x() < top.rects[0].max.x() && at.y() > top.rects[0].min.y() &&
+              at.y() < top.rects[0].max.y());
+}
