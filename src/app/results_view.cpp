@@ -106,7 +106,6 @@ std::size_t snapshot_index(const io::ResultsReader& r, const std::vector<double>
   return r.snapshot_times().size() - 1;
 }
 
-
 // What tells overlaid runs apart, in the order a legend names it: G first, then the mesh, the
 // resolution, the kernel and the model. The scene stored with the run has all of them; a file
 // without one (or with one this version cannot read) still has the numeric attributes.

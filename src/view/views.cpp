@@ -418,9 +418,9 @@ Frame view_montage(const std::vector<Snapshot>& shots, const ViewOptions& o, boo
 
 namespace {
 // The labelled series' legend, in the corner of the axes that the curves drawn so far (lines
-// and discs from first_line, first_disc on) cross least, counted in points every half text size: top right unless data lie there, then
-// top left, bottom right, bottom left. Its size is estimated from the labels' lengths (about
-// half the text size per character).
+// and discs from first_line, first_disc on) cross least, counted in points every half text
+// size: top right unless data lie there, then top left, bottom right, bottom left. Its size is
+// estimated from the labels' lengths (about half the text size per character).
 void draw_legend(const Layer2& l, Layer2& out, const Axes& a, const std::vector<Series>& series, float size,
                  std::size_t first_line, std::size_t first_disc) {
   std::vector<const Series*> shown;
