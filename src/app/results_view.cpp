@@ -107,7 +107,7 @@ std::size_t snapshot_index(const io::ResultsReader& r, const std::vector<double>
 }
 
 // What tells overlaid runs apart, in the order a legend names it: G first, then the mesh, the
-// resolution, the kernel and the model. The scene stored with the run has all of them; a file
+// resolution, the kernel, the box and tau, and the model. The scene stored with the run has all of them; a file
 // without one (or with one this version cannot read) still has the numeric attributes.
 std::vector<view::Trait> run_traits(const io::ResultsReader& r) {
   auto num = [](const char* fmt, double v) {
@@ -121,6 +121,8 @@ std::vector<view::Trait> run_traits(const io::ResultsReader& r) {
   try {
     const scene::Scene s = scene::parse(r.text_attribute("scene_toml"), r.path());
     t.push_back({"", s.kernel});
+    t.push_back({"box", num("%g", s.box) + " R"});
+    t.push_back({"tau =", num("%g", s.tau)});
     t.push_back({"", s.law});
     t.push_back({"C =", num("%g", s.C)});
     t.push_back({"bending", num("%g", s.bending)});
