@@ -136,8 +136,10 @@ std::vector<view::Trait> run_traits(const io::ResultsReader& r) {
 }  // namespace
 
 view::Frame figure_frame(const std::vector<const io::ResultsReader*>& runs, const FigureSpec& f) {
+  // Only overlays are labelled: a single run's frames (a movie's) read no scene for it.
   std::vector<std::vector<view::Trait>> traits;
-  for (const io::ResultsReader* run : runs) traits.push_back(run_traits(*run));
+  if (runs.size() > 1)
+    for (const io::ResultsReader* run : runs) traits.push_back(run_traits(*run));
   const std::vector<std::string> told = view::overlay_labels(traits);
   auto label = [&](std::size_t k) {
     if (k < f.labels.size() && !f.labels[k].empty()) return f.labels[k];
