@@ -107,14 +107,13 @@ void HelfrichBending::set_kappa(double kappa) {
   kappa_ = kappa;
 }
 
-double HelfrichBending::curvatures(const NodeQuads& xq) const {
+double HelfrichBending::curvatures(const NodeQuads& xq, bool templates) const {
   const Lanes* X = xq.data();
   const std::size_t nn = xq.size();
   M_.assign(nn, 0.0);
   A_.assign(nn, 0.0);
   H_.resize(nn);
   h2_.resize(nn);
-  theta_.resize(hinges_.size());
   // Voronoi areas: corner m's angle gives each end of its opposite edge cot(theta_m) L_m^2 / 8,
   // cot(theta_m) = D_m / S with S = |e01 x e02| the same at every corner.
   in_blocks(tri_.size(), [&](auto zero, int k0) {
@@ -136,8 +135,20 @@ double HelfrichBending::curvatures(const NodeQuads& xq) const {
       A_[node_of(off[2][l])] += lane_of(a2, l);
     }
   });
-  // Edge terms: theta and L theta / 4 into both ends' M.
-  in_blocks(hinges_.size(), [&](auto zero, int k0) {
+  // Edge terms: theta, and L theta / 4 into both ends' M, added in a loop of their own (added
+  // lane by lane inside the vector loop, a node's sum waited on the last hinge's store: 6% of
+  // the bending time; the areas' sums above gain nothing so, and stay). With `templates`, also
+  // the hinge's gradient of L theta at its four corners, so that the force pass only scales it
+  // by the two ends' curvatures and spares its corner loads and geometry, a quarter of the
+  // bending time (Bridson, Marino & Fedkiw 2003 for grad theta: the wings along their
+  // triangle's normal, the edge ends share the rest):
+  //   grad_a theta = (b - c).u g1 + (b - d).u g2, grad_b theta = (c - a).u g1 + (d - a).u g2,
+  //   grad_c theta = -L g1, grad_d theta = -L g2;  grad_a L = -u, grad_b L = u,
+  // with u = e / L and g_k = n_k / |n_k|^2.
+  const std::size_t nh = hinges_.size();
+  share_.resize(nh);
+  if (templates) grad_.resize(nh * grad_width);
+  in_blocks(nh, [&](auto zero, int k0) {
     using V = decltype(zero);
     constexpr int lanes = sizeof(V) / sizeof(double);
     NodeOffset off[4][lanes];
@@ -147,13 +158,25 @@ double HelfrichBending::curvatures(const NodeQuads& xq) const {
     const P3<V> n1 = cross(e, c), n2 = cross(d, e);
     const V L = lane_sqrt(dot(e, e));
     const V th = lane_atan2(dot(cross(n1, n2), e) / L, dot(n1, n2));
-    const V m = 0.25 * L * th;
-    for (int l = 0; l < lanes; ++l) {
-      theta_[static_cast<std::size_t>(k0 + l)] = lane_of(th, l);
-      M_[node_of(off[0][l])] += lane_of(m, l);
-      M_[node_of(off[1][l])] += lane_of(m, l);
+    store_lanes(share_.data() + k0, 0.25 * L * th);
+    if (!templates) return;
+    const V inv_L = 1.0 / L;
+    const P3<V> g1 = (1.0 / dot(n1, n1)) * n1, g2 = (1.0 / dot(n2, n2)) * n2;
+    const V ca = dot(c, e) * inv_L, da = dot(d, e) * inv_L;  // (c - a).u, (d - a).u
+    const V tL = th * inv_L;
+    const P3<V> t[4] = {(L * (L - ca)) * g1 + (L * (L - da)) * g2 + (V{} - tL) * e,
+                        (L * ca) * g1 + (L * da) * g2 + tL * e, (V{} - L * L) * g1, (V{} - L * L) * g2};
+    double* out = grad_.data() + static_cast<std::size_t>(k0) * grad_width;
+    for (int j = 0; j < 4; ++j) {
+      store_lanes(out + (3 * j + 0) * lanes, t[j].x);
+      store_lanes(out + (3 * j + 1) * lanes, t[j].y);
+      store_lanes(out + (3 * j + 2) * lanes, t[j].z);
     }
   });
+  for (std::size_t k = 0; k < nh; ++k) {
+    M_[node_of(hinges_[k].v[0])] += share_[k];
+    M_[node_of(hinges_[k].v[1])] += share_[k];
+  }
   double E = 0.0;
   for (std::size_t i = 0; i < nn; ++i) {
     H_[i] = M_[i] / A_[i];
@@ -164,41 +187,37 @@ double HelfrichBending::curvatures(const NodeQuads& xq) const {
 }
 
 double HelfrichBending::add_forces(const NodeQuads& xq, NodeQuads& fq) const {
-  const double E = curvatures(xq);
+  const double E = curvatures(xq, true);
   const Lanes* X = xq.data();
   Lanes* F = fq.data();
   // Through M: each edge's L theta enters M_a and M_b with weight 1/4, so dE/d(L theta) =
-  // kappa (H_a + H_b - 2 H0). Gradients of L (along the edge) and theta (Bridson, Marino &
-  // Fedkiw 2003: the wings along their triangle's normal, the edge ends share the rest).
+  // kappa (H_a + H_b - 2 H0): the force at each corner is -that times the kept gradient.
   in_blocks(hinges_.size(), [&](auto zero, int k0) {
     using V = decltype(zero);
     constexpr int lanes = sizeof(V) / sizeof(double);
     NodeOffset off[4][lanes];
     corner_offsets(hinges_, k0, off);
-    V Ha, Hb, th;
+    V Ha, Hb;
     node_values(H_.data(), off[0], Ha);
     node_values(H_.data(), off[1], Hb);
-    load_lanes(theta_.data() + k0, th);
-    const V w = -kappa_ * (Ha + Hb - 2.0 * H0_);  // the force is w times the gradient of L theta
-    const P3<V> a = corner<V>(X, off[0]);
-    const P3<V> e = corner<V>(X, off[1]) - a, c = corner<V>(X, off[2]) - a, d = corner<V>(X, off[3]) - a;
-    const P3<V> n1 = cross(e, c), n2 = cross(d, e);
-    const V L = lane_sqrt(dot(e, e)), inv_L = 1.0 / L;
-    const P3<V> g1 = (1.0 / dot(n1, n1)) * n1, g2 = (1.0 / dot(n2, n2)) * n2;
-    const V ca = dot(c, e) * inv_L, da = dot(d, e) * inv_L;  // (c - a).u, (d - a).u
-    const V wL = w * L, wth = w * th * inv_L;
-    // grad_a theta = (b - c).u g1 + (b - d).u g2, grad_b theta = (c - a).u g1 + (d - a).u g2,
-    // grad_c theta = -L g1, grad_d theta = -L g2; grad_a L = -u, grad_b L = u.
-    add_corner(F, off[0], (wL * (L - ca)) * g1 + (wL * (L - da)) * g2 + (-wth) * e);
-    add_corner(F, off[1], (wL * ca) * g1 + (wL * da) * g2 + wth * e);
-    add_corner(F, off[2], (-wL * L) * g1);
-    add_corner(F, off[3], (-wL * L) * g2);
+    const V w = -kappa_ * (Ha + Hb - 2.0 * H0_);
+    const double* in = grad_.data() + static_cast<std::size_t>(k0) * grad_width;
+    for (int j = 0; j < 4; ++j) {
+      P3<V> t;
+      load_lanes(in + (3 * j + 0) * lanes, t.x);
+      load_lanes(in + (3 * j + 1) * lanes, t.y);
+      load_lanes(in + (3 * j + 2) * lanes, t.z);
+      add_corner(F, off[j], w * t);
+    }
   });
   // Through A: dE/dA_i = -2 kappa (H_i^2 - H0^2). Per corner m, with u = p_a - p_m, v = p_b - p_m
-  // (a, b the ends of the opposite edge), D = u.v, S = |u x v|, Q = |u - v|^2: g = cot(theta_m) Q
-  // = D Q / S enters A_a and A_b with weight 1/8, and
-  //   dg/du = (Q v + 2 D (u - v)) / S - (D Q / S^2) dS/du,  dS/du = (|v|^2 u - D v) / S,
-  //   dg/dv = (Q u - 2 D (u - v)) / S - (D Q / S^2) dS/dv,  dS/dv = (|u|^2 v - D u) / S.
+  // (a, b the ends of the opposite edge ed_m = p_b - p_a), D_m = u.v, Q_m = |ed_m|^2 and S = |n|
+  // twice the triangle's area: cot(theta_m) Q_m = D_m Q_m / S enters A_a and A_b with weight 1/8,
+  // so the triangle's share of -E is P / S with P = sum_m w_m D_m Q_m, w_m = kappa (h_a + h_b) / 4,
+  // and the force on node j is
+  //   f_j = (1/S) sum_m w_m (Q_m grad_j D_m + D_m grad_j Q_m) - (P / S^2) grad_j S,
+  // grad D_m: v at a, u at b, -(u + v) at m; grad Q_m: -2 ed_m at a, 2 ed_m at b;
+  // grad_j S = n^ x ed_j (one per node, shared by the three corners).
   in_blocks(tri_.size(), [&](auto zero, int k0) {
     using V = decltype(zero);
     constexpr int lanes = sizeof(V) / sizeof(double);
@@ -207,39 +226,38 @@ double HelfrichBending::add_forces(const NodeQuads& xq, NodeQuads& fq) const {
     const P3<V> p[3] = {corner<V>(X, off[0]), corner<V>(X, off[1]), corner<V>(X, off[2])};
     V h[3];
     for (int j = 0; j < 3; ++j) node_values(h2_.data(), off[j], h[j]);
-    P3<V> f[3] = {{V{}, V{}, V{}}, {V{}, V{}, V{}}, {V{}, V{}, V{}}};
-    // Edges ed_m opposite corner m (ed_0 = p2 - p1, cyclic) and their squared lengths, shared by
-    // the corners: corner m has u = ed_{m+2}, v = -ed_{m+1}.
+    P3<V> g[3] = {{V{}, V{}, V{}}, {V{}, V{}, V{}}, {V{}, V{}, V{}}};
+    // Edges ed_m opposite corner m (ed_0 = p2 - p1, cyclic): corner m has u = ed_{m+2} and
+    // v = -ed_{m+1}.
     const P3<V> ed[3] = {p[2] - p[1], p[0] - p[2], p[1] - p[0]};
-    const V l2[3] = {dot(ed[0], ed[0]), dot(ed[1], ed[1]), dot(ed[2], ed[2])};
     const P3<V> n = cross(ed[2], ed[0]);
     const V inv_S = 1.0 / lane_sqrt(dot(n, n));
+    V P = V{};
     for (int m = 0; m < 3; ++m) {
       const int ia = (m + 1) % 3, ib = (m + 2) % 3;
-      const V w = (0.25 * kappa_) * (h[ia] + h[ib]);  // -dE/dg = 2 kappa (h_a + h_b) / 8
-      const P3<V>& u = ed[ib];
-      const P3<V> v = V{} - ed[ia];
-      const V D = dot(u, v), Q = l2[m], r = D * Q * inv_S * inv_S;
-      const P3<V> dSu = inv_S * ((l2[ia] * u) - (D * v)), dSv = inv_S * ((l2[ib] * v) - (D * u));
-      const P3<V> gu = inv_S * ((Q * v) - ((2.0 * D) * ed[m])) - (r * dSu);  // u - v = -ed_m
-      const P3<V> gv = inv_S * ((Q * u) + ((2.0 * D) * ed[m])) - (r * dSv);
-      f[ia] = f[ia] + w * gu;
-      f[ib] = f[ib] + w * gv;
-      f[m] = f[m] - w * (gu + gv);
+      const V w = (0.25 * kappa_) * (h[ia] + h[ib]);
+      const V D = -dot(ed[ib], ed[ia]), Q = dot(ed[m], ed[m]);
+      const V wQ = w * Q, wD2 = 2.0 * w * D;
+      P = P + w * D * Q;
+      g[ia] = g[ia] - (wQ * ed[ia]) - (wD2 * ed[m]);
+      g[ib] = g[ib] + (wQ * ed[ib]) + (wD2 * ed[m]);
+      g[m] = g[m] + wQ * (ed[ia] - ed[ib]);
     }
-    for (int j = 0; j < 3; ++j) add_corner(F, off[j], f[j]);
+    const V s = P * inv_S * inv_S;
+    const P3<V> nh = inv_S * n;
+    for (int j = 0; j < 3; ++j) add_corner(F, off[j], inv_S * g[j] - s * cross(nh, ed[j]));
   });
   return E;
 }
 
 double HelfrichBending::energy(const Points& x) const {
   to_quads(x, xq_);
-  return curvatures(xq_);
+  return curvatures(xq_, false);
 }
 
 std::vector<double> HelfrichBending::mean_curvature(const Points& x) const {
   to_quads(x, xq_);
-  curvatures(xq_);
+  curvatures(xq_, false);
   return H_;
 }
 

@@ -39,14 +39,20 @@ class HelfrichBending final : public Bending {
   };
 
  private:
-  // Pass 1: Voronoi areas, dihedral angles, mean curvatures of x; returns the energy.
-  double curvatures(const NodeQuads& x) const;
+  // Pass 1: Voronoi areas, dihedral angles, mean curvatures of x; returns the energy. With
+  // templates, also each hinge's gradient of L theta for the force pass (grad_).
+  double curvatures(const NodeQuads& x, bool templates) const;
 
   std::vector<Corners<4>> hinges_;
   std::vector<Corners<3>> tri_;
   double kappa_, H0_;
-  // Scratch of the last evaluation: theta per hinge; M, A, H and H^2 - H0^2 per node.
-  mutable std::vector<double> theta_, M_, A_, H_, h2_;
+  // Scratch of the last evaluation: M, A, H and H^2 - H0^2 per node; each hinge's share of M
+  // before the shares are added up (share_); with templates, the gradient of L theta at each
+  // hinge's corners a, b, c, d (x, y, z each: grad_width numbers), in blocks of four hinges
+  // lane by lane (the block from hinge k0 at grad_[grad_width k0], component by component),
+  // then the rest one by one.
+  static constexpr int grad_width = 12;
+  mutable std::vector<double> M_, A_, H_, h2_, share_, grad_;
 };
 
 }  // namespace rbcx::membrane

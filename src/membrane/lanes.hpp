@@ -22,6 +22,8 @@ inline Lanes lane_sqrt(Lanes v) { return Lanes{std::sqrt(v[0]), std::sqrt(v[1]),
 // goes through the stack, and the vector read back waits for the four scalar writes.
 inline void load_lanes(const double* p, double& v) { v = *p; }
 inline void load_lanes(const double* p, Lanes& v) { __builtin_memcpy(&v, p, sizeof v); }
+inline void store_lanes(double* p, double v) { *p = v; }
+inline void store_lanes(double* p, Lanes v) { __builtin_memcpy(p, &v, sizeof v); }
 
 // Sum of the lanes, in a fixed order.
 inline double lane_sum(Lanes v) { return (v[0] + v[1]) + (v[2] + v[3]); }
