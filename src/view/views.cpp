@@ -345,13 +345,19 @@ Eigen::Vector2f Axes::to_pixel(double x, double y) const {
 std::vector<double> nice_ticks(double a, double b, int target) {
   std::vector<double> t;
   if (!(b > a) || !std::isfinite(a) || !std::isfinite(b)) return t;
-  const double raw = (b - a) / std::max(target, 1), p = std::pow(10.0, std::floor(std::log10(raw)));
-  double step = p;
-  for (double m : {1.0, 2.0, 5.0, 10.0})
-    if (m * p >= raw) {
-      step = m * p;
-      break;
-    }
+  target = std::max(target, 1);
+  // The round step (1, 2 or 5 times a power of ten) whose tick count inside [a, b] comes
+  // closest to target, at least three where one can, the larger step on a tie: the first
+  // round step at least (b - a) / target could leave two ticks (a range just over ten times
+  // it, at five times it).
+  const double raw = (b - a) / target, p = std::pow(10.0, std::floor(std::log10(raw)));
+  const auto miss = [&](double step) {
+    const double n = std::floor(b / step + 1e-9) - std::ceil(a / step - 1e-9) + 1.0;
+    return std::abs(n - target) + (n < 3 ? 1e3 : 0.0);
+  };
+  double step = 10.0 * p;
+  for (double m : {5.0, 2.0, 1.0})
+    if (miss(m * p) < miss(step)) step = m * p;
   for (double v = std::ceil(a / step - 1e-9) * step; v <= b + 1e-9 * step; v += step) t.push_back(v);
   return t;
 }

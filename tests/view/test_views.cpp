@@ -66,6 +66,17 @@ TEST(Plot, NiceTicksAreRoundAndCoverTheRange) {
   EXPECT_NEAR(t.front(), 0.02, 1e-12);
   EXPECT_NEAR(t[1] - t[0], 0.02, 1e-12);
   EXPECT_TRUE(nice_ticks(1, 1, 5).empty());
+  // Just over ten times a power of ten, at five ticks asked: 2, 4, .. 10, not the two of a
+  // step of 5.
+  EXPECT_EQ(nice_ticks(0.3, 10.35, 5), (std::vector<double>{2, 4, 6, 8, 10}));
+  // Over ranges of every size and place, the count stays near what was asked.
+  for (int target : {4, 5, 6})
+    for (double a = -95; a < 100; a += 7.3)
+      for (double w = 0.011; w < 400; w *= 1.37) {
+        const std::size_t n = nice_ticks(a, a + w, target).size();
+        EXPECT_GE(n, 3u) << a << " " << a + w << " target " << target;
+        EXPECT_LE(n, static_cast<std::size_t>(2 * target)) << a << " " << a + w << " target " << target;
+      }
 }
 
 namespace {
