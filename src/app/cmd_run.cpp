@@ -208,6 +208,7 @@ int cmd_run(int argc, char** argv) {
               clock_text(wall).c_str(), run.steps(), (run.steps() - steps0) / std::max(wall, 1e-9), runner.samples(),
               runner.snapshots());
   std::printf("regime: %s\n", sim::describe(runner.regime()).c_str());
+  if (const std::string c = sim::describe_cycles(runner.regime()); !c.empty()) std::printf("        %s\n", c.c_str());
   std::printf("checkpoint: %d written, the last %.0f MB in %.2f s (run.checkpoint_every = %g min)\n", checkpoints.written(),
               checkpoints.last_mb(), checkpoints.last_seconds(), sc.checkpoint_every);
   return 0;

@@ -102,6 +102,20 @@ void RunOutput::finish(const sim::Regime& regime) {
   writer_->attribute("regime_needs_t_star", regime.needs_t);
   writer_->attribute("regime_why", regime.why);
   writer_->attribute("regime_since_t_star", regime.since_t);
+  // The regime's cycles, one row each (sim::Cycle).
+  std::vector<double> t0, period, D_mean, D_amp, incl;
+  for (const sim::Cycle& c : regime.cycles) {
+    t0.push_back(c.t_start);
+    period.push_back(c.period);
+    D_mean.push_back(c.D_mean);
+    D_amp.push_back(c.D_amplitude);
+    incl.push_back(c.inclination_amplitude_deg);
+  }
+  writer_->columns("regime_cycles", {{"t_start", t0},
+                                     {"period", period},
+                                     {"D_mean", D_mean},
+                                     {"D_amplitude", D_amp},
+                                     {"inclination_amplitude_deg", incl}});
   writer_->finish();
   io::write_xdmf(xdmf_, std::filesystem::path(h5_).filename().string(), nodes_, triangles_, io::read_snapshot_times(h5_));
 }

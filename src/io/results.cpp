@@ -229,6 +229,31 @@ void ResultsWriter::attribute(const std::string& name, const std::string& v) {
   attr_string(file_, name.c_str(), v);
 }
 
+void ResultsWriter::columns(const std::string& group,
+                            const std::vector<std::pair<std::string, std::vector<double>>>& cols) {
+  hid_t g = H5Lexists(file_, group.c_str(), H5P_DEFAULT) > 0 ? H5Gopen2(file_, group.c_str(), H5P_DEFAULT) : -1;
+  if (g < 0) {
+    hid_t gpl = H5Pcreate(H5P_GROUP_CREATE);
+    H5Pset_obj_track_times(gpl, 0);
+    g = H5Gcreate2(file_, group.c_str(), H5P_DEFAULT, gpl, H5P_DEFAULT);
+    H5Pclose(gpl);
+  }
+  check_id(g, group.c_str());
+  hid_t dpl = H5Pcreate(H5P_DATASET_CREATE);
+  H5Pset_obj_track_times(dpl, 0);
+  for (const auto& [name, v] : cols) {
+    if (H5Lexists(g, name.c_str(), H5P_DEFAULT) > 0) H5Ldelete(g, name.c_str(), H5P_DEFAULT);
+    const hsize_t n = v.size();
+    hid_t sp = H5Screate_simple(1, &n, nullptr);
+    hid_t d = check_id(H5Dcreate2(g, name.c_str(), H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, dpl, H5P_DEFAULT), name.c_str());
+    if (n) check(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), name.c_str());
+    H5Dclose(d);
+    H5Sclose(sp);
+  }
+  H5Pclose(dpl);
+  H5Gclose(g);
+}
+
 void ResultsWriter::finish() {
   if (finished_ || file_ < 0) return;
   finished_ = true;

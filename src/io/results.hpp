@@ -14,11 +14,14 @@
 //                    units of gammadot R in the plane z = 0 through the box centre; attributes
 //                    x0_R (coordinate of cell 0, relative to the centre, in R; the same in y) and
 //                    spacing_R (one lattice spacing in R)
+//   /regime_cycles/{t_start, period, D_mean, D_amplitude, inclination_amplitude_deg} (1-D, one
+//                    row per whole period the classifier measured, sim::Cycle; added)
 // The file is written as PATH.partial and renamed to PATH when the run ends (also on Ctrl-C),
 // so an older complete file is never replaced by half a new one.
 #include <hdf5.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "membrane/mesh.hpp"
@@ -69,6 +72,9 @@ class ResultsWriter {
   // Extra root attributes (additions to the documented set, e.g. the detected regime).
   void attribute(const std::string& name, double value);
   void attribute(const std::string& name, const std::string& value);
+  // A table of equal-length columns as 1-D datasets /GROUP/NAME (the group made if missing, a
+  // column of the same name written before replaced), e.g. the regime's cycles.
+  void columns(const std::string& group, const std::vector<std::pair<std::string, std::vector<double>>>& cols);
   // Flushes, closes and renames PATH.partial to PATH. Idempotent.
   void finish();
 

@@ -138,14 +138,19 @@ bool ResultsReader::has(const std::string& dataset) const { return !dims_of(file
 const std::vector<double>& ResultsReader::series(const std::string& name) const {
   if (const auto it = series_.find(name); it != series_.end()) return it->second;
   const std::string full = "/timeseries/" + name;
+  if (dims_of(file_, full.c_str()).size() != 1) fail("no time series " + full);
+  return series_[name] = column(full);
+}
+
+std::vector<double> ResultsReader::column(const std::string& full) const {
   const std::vector<hsize_t> n = dims_of(file_, full.c_str());
-  if (n.size() != 1) fail("no time series " + full);
+  if (n.size() != 1) fail("no 1-D dataset " + full);
   std::vector<double> v(n[0]);
   hid_t d = H5Dopen2(file_, full.c_str(), H5P_DEFAULT);
   const herr_t e = n[0] ? H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) : 0;
   H5Dclose(d);
   if (e < 0) fail("cannot read " + full);
-  return series_[name] = std::move(v);
+  return v;
 }
 
 // Row k of a dataset whose first dimension counts snapshots; `row` values per snapshot.

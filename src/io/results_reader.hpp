@@ -28,6 +28,8 @@ class ResultsReader {
   // /timeseries/NAME, e.g. "t_star", "D_xy", "theta_deg".
   // Read once and kept: renderers ask for the same series for every frame.
   const std::vector<double>& series(const std::string& name) const;
+  // Any 1-D dataset by its full name, e.g. "/regime_cycles/period" (not kept).
+  std::vector<double> column(const std::string& dataset) const;
   const std::vector<std::array<int, 3>>& triangles() const { return triangles_; }
   int nodes() const { return nodes_; }
   const std::vector<double>& reference() const;  // /mesh/reference, Nn x 3 (read once)

@@ -89,6 +89,37 @@ double in_half_turn(double deg) {
   return a <= -90.0 ? a + 180.0 : a;
 }
 
+// Whole turns of an unwrapped angle that falls (clockwise) by 360 degrees a turn, counted back
+// from the end: the times it last reached its final value plus 360 k, k = 1, 2, ..., while they
+// go back in time; returned oldest first, the end included.
+Series turn_ends(const Series& t, const Series& a) {
+  Series ends{t.back()};
+  for (int k = 1;; ++k) {
+    const double c = last_crossing(t, a, a.back() + 360.0 * k);
+    if (c < t.front() || c >= ends.back()) break;
+    ends.push_back(c);
+  }
+  std::reverse(ends.begin(), ends.end());
+  return ends;
+}
+
+// The cycles between consecutive times of `edges`, with D's and the inclination's statistics.
+std::vector<Cycle> cycles_between(const Series& t, const Series& th, const Series& D, const Series& edges,
+                                  bool inclination) {
+  std::vector<Cycle> out;
+  for (std::size_t k = 1; k < edges.size(); ++k) {
+    Cycle c;
+    c.t_start = edges[k - 1];
+    c.period = edges[k] - edges[k - 1];
+    const Stats d = over(t, D, edges[k - 1], edges[k]);
+    c.D_mean = d.mean;
+    c.D_amplitude = d.half_range;
+    if (inclination) c.inclination_amplitude_deg = over(t, th, edges[k - 1], edges[k]).half_range;
+    out.push_back(c);
+  }
+  return out;
+}
+
 Regime undetermined(double needs, const char* fmt, double value) {
   Regime r;
   r.needs_t = needs;
@@ -127,6 +158,7 @@ Regime classify(const Series& t, const Series& theta, const Series& marker, cons
     const Stats d = over(t, D, full >= 0 ? full : half, end);
     r.D_mean = d.mean;
     r.D_amplitude = d.half_range;
+    r.cycles = cycles_between(t, th, D, turn_ends(t, th), false);
     return r;
   }
   // A turn under way: enough time for a whole turn at the mean rate so far (a Jeffery orbit's
@@ -156,6 +188,7 @@ Regime classify(const Series& t, const Series& theta, const Series& marker, cons
     const Stats d = over(t, D, from, end);
     r.D_mean = d.mean;
     r.D_amplitude = d.half_range;
+    r.cycles = cycles_between(t, th, D, turn_ends(t, mk), true);
     return r;
   }
   // Swinging: whole oscillations between upward crossings of the mean.
@@ -174,7 +207,31 @@ Regime classify(const Series& t, const Series& theta, const Series& marker, cons
   const Stats d = over(t, D, up.front(), up.back());
   r.D_mean = d.mean;
   r.D_amplitude = d.half_range;
+  r.cycles = cycles_between(t, th, D, up, true);
   return r;
+}
+
+std::string describe_cycles(const Regime& r) {
+  if (r.cycles.empty()) return {};
+  const std::size_t n = r.cycles.size();
+  char buf[240];
+  if (n == 1) {
+    std::snprintf(buf, sizeof buf, "1 cycle: period %.4g t*, D amplitude %.3g", r.cycles[0].period,
+                  r.cycles[0].D_amplitude);
+    return buf;
+  }
+  double p0 = 1e300, p1 = -1e300, d0 = 1e300, d1 = -1e300, ps = 0, ds = 0;
+  for (const Cycle& c : r.cycles) {
+    p0 = std::min(p0, c.period);
+    p1 = std::max(p1, c.period);
+    d0 = std::min(d0, c.D_amplitude);
+    d1 = std::max(d1, c.D_amplitude);
+    ps += c.period;
+    ds += c.D_amplitude;
+  }
+  std::snprintf(buf, sizeof buf, "%zu cycles: period %.4g-%.4g t* (mean %.4g), D amplitude %.3g-%.3g (mean %.3g)", n, p0,
+                p1, ps / static_cast<double>(n), d0, d1, ds / static_cast<double>(n));
+  return buf;
 }
 
 std::string describe(const Regime& r) {

@@ -21,6 +21,17 @@ const char* name(Motion m);
 // rotating rigidly wobbles by ~0.1 degree, an RBC swings by degrees (Fischer 2007: 5-20 peak to peak).
 constexpr double steady_amplitude_deg = 0.5;
 
+// One period of the motion as the classifier measured it, in time order: tumbling, each whole
+// 360 degree turn of the axis, counted back from the run's end; swinging, each oscillation of the
+// inclination (between upward crossings of its mean); tank-treading, each whole turn of the
+// marker round the membrane, counted back from the end. Experiments report such numbers period
+// by period; their spread is the measurement's own scatter (the seed's orientation claim, issue 15).
+struct Cycle {
+  double t_start = 0, period = 0;     // t*
+  double D_mean = 0, D_amplitude = 0;  // time-weighted mean and half peak-to-peak of D within it
+  double inclination_amplitude_deg = 0;  // half peak-to-peak inclination within it (not tumbling)
+};
+
 struct Regime {
   Motion motion = Motion::undetermined;
   double period = 0;                // t*: tumbling, a 360 degree turn of the axis; swinging, one oscillation
@@ -31,6 +42,7 @@ struct Regime {
   double needs_t = 0;               // undetermined: about how much longer the run must go (t*); -1: unknown
   std::string why;                  // undetermined: what is not yet seen
   double since_t = 0;               // t* the samples classified start from (the last change of the dynamics)
+  std::vector<Cycle> cycles;        // every whole period measured (none when undetermined)
 };
 
 // theta_deg in (-90, 90] (the axis has no sign), marker_deg in (-180, 180], D at times t.
@@ -39,6 +51,10 @@ Regime classify(const std::vector<double>& t, const std::vector<double>& theta_d
 
 // One line for a summary or the panel, e.g. "swinging, period 14 t*, inclination 17.0 +- 2.0 deg, ...".
 std::string describe(const Regime& r);
+
+// The cycles' spread for a summary, e.g. "4 cycles: period 15.9-16.1 t* (mean 16), D amplitude
+// 0.0219-0.0248 (mean 0.0235)"; empty without cycles.
+std::string describe_cycles(const Regime& r);
 
 // Unwraps an angle series of the given period (180 for an axis, 360 for a point).
 std::vector<double> unwrap(const std::vector<double>& a, double period);

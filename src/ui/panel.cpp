@@ -197,6 +197,7 @@ PanelActions draw_panel(const run::Frame& f, const PanelView& v, int W, int H, P
   ImGui::PlotLines("##theta", &HistorySamples::get, &theta, theta.count(), 0, label, FLT_MAX, FLT_MAX,
                    ImVec2(ImGui::GetContentRegionAvail().x, plot_h));
   ImGui::TextWrapped("regime: %s", sim::describe(f.regime).c_str());
+  if (const std::string c = sim::describe_cycles(f.regime); !c.empty()) ImGui::TextWrapped("%s", c.c_str());
   ImGui::Text("volume %+.3f%%   area %+.3f%%", 100 * (f.volume_rel - 1), 100 * (f.area_rel - 1));
   // What the chosen resolution costs, from the measured cost model (sim/cost.hpp).
   const double left = std::max(0.0, f.t_end - f.t_star) * f.model_seconds_per_tstar;

@@ -90,6 +90,32 @@ TEST(Results, WritesTheDocumentedLayout) {
   fs::remove_all(dir);
 }
 
+// The regime's cycles as a table: equal-length 1-D columns in their group, written again (a
+// resumed run that had finished) replaced rather than refused, and read back by name.
+TEST(Results, ColumnsAreWrittenWholeAndReplacedWhenWrittenAgain) {
+  const fs::path dir = fs::temp_directory_path() / "rbcx_results_columns_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string path = (dir / "results.h5").string();
+  membrane::CellSpec s;
+  s.level = 2;
+  const membrane::Cell c = membrane::make_cell(s);
+  {
+    io::ResultsWriter w(path, io::RunInfo{}, c.mesh);
+    for (int k = 0; k < 3; ++k) w.append({0.1 * k, 0.01 * k, 45.0 - k, 3.0 * k, 1.0, 1.0});
+    w.snapshot(0.0, c.mesh.nodes);
+    w.columns("regime_cycles", {{"period", {1, 2, 3}}, {"D_mean", {0.4, 0.5, 0.6}}});
+    w.columns("regime_cycles", {{"period", {16.1, 15.9}}, {"D_mean", {0.6, 0.61}}, {"t_start", {}}});
+    w.finish();
+  }
+  const io::ResultsReader r(path);
+  EXPECT_EQ(r.column("/regime_cycles/period"), (std::vector<double>{16.1, 15.9}));
+  EXPECT_EQ(r.column("/regime_cycles/D_mean"), (std::vector<double>{0.6, 0.61}));
+  EXPECT_TRUE(r.column("/regime_cycles/t_start").empty());
+  EXPECT_THROW(r.column("/regime_cycles/nothing"), std::runtime_error);
+  fs::remove_all(dir);
+}
+
 TEST(Results, ReadingAForeignFileIsAClearError) {
   const fs::path p = fs::temp_directory_path() / "rbcx_not_hdf5.h5";
   std::ofstream(p) << "hello";

@@ -152,3 +152,67 @@ TEST(Regime, OneEarlyFlipThenTankTreadingIsNotATumble) {
   // A real tumble's marker turns with its axis, so the same rule leaves it a tumble.
   EXPECT_EQ(classify(jeffery(0.328, 60.0)).motion, rbcx::sim::Motion::tumbling);
 }
+
+// Cycle by cycle: a tumble whose D swings more every turn (a(t) grows by a fifth of its start
+// per turn) gives one cycle per whole 360 deg turn, each a Jeffery period long, counted back
+// from the end, and each cycle's D amplitude follows a(t) over that turn; the classifier's
+// one-period numbers are its last cycle's.
+TEST(Regime, CyclesAreTheWholeTurnsWithTheirOwnPeriodAndAmplitude) {
+  const double r = 0.4, T = 2.0 * M_PI * (r + 1.0 / r), t_end = 3.6 * T;
+  Motion3 m = jeffery(r, t_end);
+  const auto a = [&](double ti) { return 0.05 * (1.0 + 0.2 * ti / T); };
+  for (std::size_t i = 0; i < m.t.size(); ++i) m.D[i] = 0.4 + a(m.t[i]) * std::cos(2.0 * m.t[i] / (r + 1.0 / r));
+  const Regime g = classify(m);
+  ASSERT_EQ(g.motion, rbcx::sim::Motion::tumbling);
+  ASSERT_EQ(g.cycles.size(), 3u) << rbcx::sim::describe_cycles(g);
+  for (std::size_t k = 0; k < g.cycles.size(); ++k) {
+    const rbcx::sim::Cycle& c = g.cycles[k];
+    EXPECT_NEAR(c.period / T, 1.0, 0.005) << k;
+    EXPECT_NEAR(c.t_start + c.period, k + 1 < g.cycles.size() ? g.cycles[k + 1].t_start : m.t.back(), 1e-9) << k;
+    // Within a turn a(t) changes by a fifth of a(0); its half range lies between the turn's
+    // smallest and largest a.
+    EXPECT_GT(c.D_amplitude, a(c.t_start) - 1e-3) << k;
+    EXPECT_LT(c.D_amplitude, a(c.t_start + c.period) + 1e-3) << k;
+    EXPECT_NEAR(c.D_mean, 0.4, 0.005) << k;
+    if (k > 0) {
+      EXPECT_GT(c.D_amplitude, g.cycles[k - 1].D_amplitude) << k;
+    }
+  }
+  EXPECT_DOUBLE_EQ(g.cycles.back().period, g.period);
+  EXPECT_DOUBLE_EQ(g.cycles.back().D_amplitude, g.D_amplitude);
+  EXPECT_THAT(rbcx::sim::describe_cycles(g), ::testing::HasSubstr("3 cycles"));
+}
+
+// Swinging: the cycles are the inclination's oscillations the period is measured over, each
+// with the swing's half peak-to-peak; tank-treading: the marker's turns; undetermined: none.
+TEST(Regime, SwingingAndTankTreadingCyclesAndNoneWhenUndetermined) {
+  const Regime s = classify(swinging(28.0, 17.0, 2.0, 60.0));
+  ASSERT_EQ(s.motion, rbcx::sim::Motion::swinging);
+  ASSERT_GE(s.cycles.size(), 1u);
+  double sum = 0;
+  for (const rbcx::sim::Cycle& c : s.cycles) {
+    EXPECT_NEAR(c.period, 14.0, 0.05);
+    EXPECT_NEAR(c.inclination_amplitude_deg, 2.0, 0.05);
+    EXPECT_NEAR(c.D_amplitude, 0.02, 0.001);
+    sum += c.period;
+  }
+  EXPECT_NEAR(sum / static_cast<double>(s.cycles.size()), s.period, 1e-9);
+
+  Motion3 m;
+  for (int i = 0; 0.02 * i <= 30.0; ++i) {
+    const double ti = 0.02 * i;
+    m.t.push_back(ti);
+    m.marker.push_back(wrap(-0.5 * ti * 180.0 / M_PI, 360.0));
+    m.theta.push_back(25.0 + 0.1 * std::sin(40.0 * ti));
+    m.D.push_back(0.2);
+  }
+  const Regime tt = classify(m);
+  ASSERT_EQ(tt.motion, rbcx::sim::Motion::tank_treading);
+  ASSERT_EQ(tt.cycles.size(), 2u);  // 30 t* at 4 pi a turn
+  for (const rbcx::sim::Cycle& c : tt.cycles) {
+    EXPECT_NEAR(c.period, 4.0 * M_PI, 0.05);
+    EXPECT_NEAR(c.inclination_amplitude_deg, 0.1, 0.01);
+  }
+  EXPECT_TRUE(classify(swinging(28.0, 17.0, 2.0, 20.0)).cycles.empty());
+  EXPECT_TRUE(rbcx::sim::describe_cycles(classify(swinging(28.0, 17.0, 2.0, 20.0))).empty());
+}

@@ -69,6 +69,12 @@ TEST_P(ShippedScene, RunsLongEnoughToBeClassified) {
   ASSERT_EQ(r.code, 0) << r.out;
   const rbcx::io::ResultsReader res((dir / "results.h5").string());
   EXPECT_EQ(res.text_attribute("regime"), e->second) << res.text_attribute("regime_why");
+  // Its cycles: at least one whole period; a tumble's last is the period reported.
+  const std::vector<double> periods = res.column("/regime_cycles/period");
+  EXPECT_FALSE(periods.empty());
+  if (e->second == "tumbling" && !periods.empty()) {
+    EXPECT_DOUBLE_EQ(periods.back(), res.attribute("regime_period"));
+  }
   std::printf("%s: %s, period %.3g t*, tank-treading period %.3g t*\n", name.c_str(), res.text_attribute("regime").c_str(),
               res.attribute("regime_period"), res.attribute("tank_treading_period"));
   fs::remove_all(dir);
