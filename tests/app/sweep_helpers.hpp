@@ -61,9 +61,11 @@ inline std::vector<std::string> sweep_texts(const std::string& h5, const std::st
 inline void expect_same_table(const std::string& a, const std::string& b) {
   for (const char* c : {"name", "status", "reason", "regime"}) EXPECT_EQ(sweep_texts(a, c), sweep_texts(b, c)) << c;
   for (const char* c : {"index", "regime_period", "tank_treading_period", "mean_inclination_deg", "D_mean",
-                        "D_amplitude", "volume_drift", "area_drift", "t_star", "steps", "predicted_seconds"}) {
+                        "D_amplitude", "volume_drift", "area_drift", "t_star", "steps", "predicted_seconds", "cycles",
+                        "cycle_period_sd", "cycle_D_amplitude_mean", "cycle_D_amplitude_sd"}) {
     const std::vector<double> x = sweep_numbers(a, c), y = sweep_numbers(b, c);
     ASSERT_EQ(x.size(), y.size()) << c;
+    EXPECT_EQ(x.size(), sweep_numbers(a, "index").size()) << c << ": a column of every point";
     for (std::size_t i = 0; i < x.size(); ++i)
       EXPECT_TRUE(x[i] == y[i] || (x[i] != x[i] && y[i] != y[i])) << c << " row " << i << ": " << x[i] << " vs " << y[i];
   }
