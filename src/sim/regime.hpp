@@ -22,10 +22,13 @@ const char* name(Motion m);
 constexpr double steady_amplitude_deg = 0.5;
 
 // One period of the motion as the classifier measured it, in time order: tumbling, each whole
-// 360 degree turn of the axis, counted back from the run's end; swinging, each oscillation of the
-// inclination (between upward crossings of its mean); tank-treading, each whole turn of the
-// marker round the membrane, counted back from the end. Experiments report such numbers period
-// by period; their spread is the measurement's own scatter (the seed's orientation claim, issue 15).
+// 360 degree turn of the axis, counted back from the run's end over the whole run (the first
+// turns are the transient's: a user drops them); swinging, each oscillation of the inclination
+// (between upward crossings of its mean) in the window the swing is measured on, the last
+// tank-treading period or the second half; tank-treading, each whole turn of the marker round
+// the membrane, counted back from the end over the whole run. Experiments report such numbers
+// period by period; their spread is the measurement's own scatter (the seed's orientation
+// claim, issue 15).
 struct Cycle {
   double t_start = 0, period = 0;     // t*
   double D_mean = 0, D_amplitude = 0;  // time-weighted mean and half peak-to-peak of D within it
