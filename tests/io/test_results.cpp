@@ -31,16 +31,27 @@ double attr(hid_t f, const char* name) {
   H5Aclose(a);
   return v;
 }
+
+// A fresh directory under the temporary one, its results path, and a level-2 cell to write.
+struct Scratch {
+  fs::path dir;
+  std::string path;
+  membrane::Cell cell;
+  explicit Scratch(const char* name) : dir(fs::temp_directory_path() / name), path((dir / "results.h5").string()) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    membrane::CellSpec s;
+    s.level = 2;
+    cell = membrane::make_cell(s);
+  }
+};
 }  // namespace
 
 TEST(Results, WritesTheDocumentedLayout) {
-  const fs::path dir = fs::temp_directory_path() / "rbcx_results_test";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const std::string path = (dir / "results.h5").string();
-  membrane::CellSpec s;
-  s.level = 2;
-  const membrane::Cell c = membrane::make_cell(s);
+  const Scratch sc("rbcx_results_test");
+  const fs::path& dir = sc.dir;
+  const std::string& path = sc.path;
+  const membrane::Cell& c = sc.cell;
   {
     io::RunInfo info;
     info.G = 0.2;
@@ -93,13 +104,10 @@ TEST(Results, WritesTheDocumentedLayout) {
 // The regime's cycles as a table: equal-length 1-D columns in their group, written again (a
 // resumed run that had finished) replaced rather than refused, and read back by name.
 TEST(Results, ColumnsAreWrittenWholeAndReplacedWhenWrittenAgain) {
-  const fs::path dir = fs::temp_directory_path() / "rbcx_results_columns_test";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const std::string path = (dir / "results.h5").string();
-  membrane::CellSpec s;
-  s.level = 2;
-  const membrane::Cell c = membrane::make_cell(s);
+  const Scratch sc("rbcx_results_columns_test");
+  const fs::path& dir = sc.dir;
+  const std::string& path = sc.path;
+  const membrane::Cell& c = sc.cell;
   {
     io::ResultsWriter w(path, io::RunInfo{}, c.mesh);
     for (int k = 0; k < 3; ++k) w.append({0.1 * k, 0.01 * k, 45.0 - k, 3.0 * k, 1.0, 1.0});

@@ -48,6 +48,20 @@ Motion3 swinging(double T_tt, double mean, double amplitude, double t_end) {
   return m;
 }
 
+// A capsule: the membrane at gammadot / 2 (a sphere's rate), period 4 pi, for 30 t*; theta
+// steady at 25 deg but for the section's small wobble as nodes pass.
+Motion3 capsule_tank_treading() {
+  Motion3 m;
+  for (int i = 0; 0.02 * i <= 30.0; ++i) {
+    const double ti = 0.02 * i;
+    m.t.push_back(ti);
+    m.marker.push_back(wrap(-0.5 * ti * 180.0 / M_PI, 360.0));
+    m.theta.push_back(25.0 + 0.1 * std::sin(40.0 * ti));
+    m.D.push_back(0.2);
+  }
+  return m;
+}
+
 Regime classify(const Motion3& m) { return rbcx::sim::classify(m.t, m.theta, m.marker, m.D); }
 }  // namespace
 
@@ -102,16 +116,7 @@ TEST(Regime, ShortSwingingIsUndeterminedAndSaysHowMuchLonger) {
 }
 
 TEST(Regime, SteadyInclinationWithTheMembraneGoingRoundIsTankTreading) {
-  // A capsule: the membrane at gammadot / 2 (a sphere's rate), period 4 pi; theta steady at 25
-  // deg but for the section's small wobble as nodes pass.
-  Motion3 m;
-  for (int i = 0; 0.02 * i <= 30.0; ++i) {
-    const double ti = 0.02 * i;
-    m.t.push_back(ti);
-    m.marker.push_back(wrap(-0.5 * ti * 180.0 / M_PI, 360.0));
-    m.theta.push_back(25.0 + 0.1 * std::sin(40.0 * ti));
-    m.D.push_back(0.2);
-  }
+  const Motion3 m = capsule_tank_treading();
   const Regime g = classify(m);
   EXPECT_EQ(g.motion, rbcx::sim::Motion::tank_treading);
   EXPECT_NEAR(g.tank_treading_period, 4.0 * M_PI, 0.05);
@@ -198,14 +203,7 @@ TEST(Regime, SwingingAndTankTreadingCyclesAndNoneWhenUndetermined) {
   }
   EXPECT_NEAR(sum / static_cast<double>(s.cycles.size()), s.period, 1e-9);
 
-  Motion3 m;
-  for (int i = 0; 0.02 * i <= 30.0; ++i) {
-    const double ti = 0.02 * i;
-    m.t.push_back(ti);
-    m.marker.push_back(wrap(-0.5 * ti * 180.0 / M_PI, 360.0));
-    m.theta.push_back(25.0 + 0.1 * std::sin(40.0 * ti));
-    m.D.push_back(0.2);
-  }
+  const Motion3 m = capsule_tank_treading();
   const Regime tt = classify(m);
   ASSERT_EQ(tt.motion, rbcx::sim::Motion::tank_treading);
   ASSERT_EQ(tt.cycles.size(), 2u);  // 30 t* at 4 pi a turn
