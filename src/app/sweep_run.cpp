@@ -211,18 +211,9 @@ void collect(const SweepPlan& plan) {
       regime[k] = sim::name(g.motion);
       num[0][k] = g.period, num[1][k] = g.amplitude_deg, num[2][k] = g.tank_treading_period, num[3][k] = g.mean_deg;
       // The cycles' scatter (sim::Cycle): how many, the periods' and D amplitudes' spread.
-      const std::size_t nc = g.cycles.size();
-      num[13][k] = static_cast<double>(nc);
-      if (nc > 0) {
-        double ps = 0, pq = 0, as = 0, aq = 0;
-        for (const sim::Cycle& c : g.cycles) ps += c.period, pq += c.period * c.period, as += c.D_amplitude, aq += c.D_amplitude * c.D_amplitude;
-        const double m = static_cast<double>(nc), pm = ps / m, am = as / m;
-        num[15][k] = am;
-        if (nc > 1) {
-          num[14][k] = std::sqrt(std::max(0.0, (pq - m * pm * pm) / (m - 1)));
-          num[16][k] = std::sqrt(std::max(0.0, (aq - m * am * am) / (m - 1)));
-        }
-      }
+      const sim::CycleSpread c = sim::spread(g.cycles);
+      num[13][k] = static_cast<double>(c.count), num[14][k] = c.period_sd;
+      num[15][k] = c.D_amplitude_mean, num[16][k] = c.D_amplitude_sd;
       // D over the second half of the run (whatever the regime): its mean and half its range.
       const std::vector<double>& D = r.series("D_xy");
       const std::vector<double>& tt = r.series("t_star");

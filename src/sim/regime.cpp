@@ -211,26 +211,40 @@ Regime classify(const Series& t, const Series& theta, const Series& marker, cons
   return r;
 }
 
+CycleSpread spread(const std::vector<Cycle>& cycles) {
+  const double nan = std::nan("");
+  CycleSpread c{cycles.size(), nan, nan, nan, nan, nan, nan, nan, nan};
+  if (cycles.empty()) return c;
+  double ps = 0, pq = 0, as = 0, aq = 0;
+  c.period_min = c.D_amplitude_min = 1e300;
+  c.period_max = c.D_amplitude_max = -1e300;
+  for (const Cycle& k : cycles) {
+    c.period_min = std::min(c.period_min, k.period);
+    c.period_max = std::max(c.period_max, k.period);
+    c.D_amplitude_min = std::min(c.D_amplitude_min, k.D_amplitude);
+    c.D_amplitude_max = std::max(c.D_amplitude_max, k.D_amplitude);
+    ps += k.period, pq += k.period * k.period, as += k.D_amplitude, aq += k.D_amplitude * k.D_amplitude;
+  }
+  const double m = static_cast<double>(cycles.size());
+  c.period_mean = ps / m;
+  c.D_amplitude_mean = as / m;
+  if (cycles.size() > 1) {
+    c.period_sd = std::sqrt(std::max(0.0, (pq - m * c.period_mean * c.period_mean) / (m - 1)));
+    c.D_amplitude_sd = std::sqrt(std::max(0.0, (aq - m * c.D_amplitude_mean * c.D_amplitude_mean) / (m - 1)));
+  }
+  return c;
+}
+
 std::string describe_cycles(const Regime& r) {
   if (r.cycles.empty()) return {};
-  const std::size_t n = r.cycles.size();
+  const CycleSpread c = spread(r.cycles);
   char buf[240];
-  if (n == 1) {
-    std::snprintf(buf, sizeof buf, "1 cycle: period %.4g t*, D amplitude %.3g", r.cycles[0].period,
-                  r.cycles[0].D_amplitude);
-    return buf;
-  }
-  double p0 = 1e300, p1 = -1e300, d0 = 1e300, d1 = -1e300, ps = 0, ds = 0;
-  for (const Cycle& c : r.cycles) {
-    p0 = std::min(p0, c.period);
-    p1 = std::max(p1, c.period);
-    d0 = std::min(d0, c.D_amplitude);
-    d1 = std::max(d1, c.D_amplitude);
-    ps += c.period;
-    ds += c.D_amplitude;
-  }
-  std::snprintf(buf, sizeof buf, "%zu cycles: period %.4g-%.4g t* (mean %.4g), D amplitude %.3g-%.3g (mean %.3g)", n, p0,
-                p1, ps / static_cast<double>(n), d0, d1, ds / static_cast<double>(n));
+  if (c.count == 1)
+    std::snprintf(buf, sizeof buf, "1 cycle: period %.4g t*, D amplitude %.3g", c.period_mean, c.D_amplitude_mean);
+  else
+    std::snprintf(buf, sizeof buf, "%zu cycles: period %.4g-%.4g t* (mean %.4g), D amplitude %.3g-%.3g (mean %.3g)",
+                  c.count, c.period_min, c.period_max, c.period_mean, c.D_amplitude_min, c.D_amplitude_max,
+                  c.D_amplitude_mean);
   return buf;
 }
 

@@ -55,6 +55,15 @@ Regime classify(const std::vector<double>& t, const std::vector<double>& theta_d
 // One line for a summary or the panel, e.g. "swinging, period 14 t*, inclination 17.0 +- 2.0 deg, ...".
 std::string describe(const Regime& r);
 
+// The cycles' spread: how many; their periods' and D amplitudes' least, greatest, mean and
+// sample standard deviation (NaN with fewer than two cycles; all NaN with none).
+struct CycleSpread {
+  std::size_t count = 0;
+  double period_min, period_max, period_mean, period_sd;
+  double D_amplitude_min, D_amplitude_max, D_amplitude_mean, D_amplitude_sd;
+};
+CycleSpread spread(const std::vector<Cycle>& cycles);
+
 // The cycles' spread for a summary, e.g. "4 cycles: period 15.9-16.1 t* (mean 16), D amplitude
 // 0.0219-0.0248 (mean 0.0235)"; empty without cycles.
 std::string describe_cycles(const Regime& r);
