@@ -11,6 +11,16 @@ endforeach()
 target_compile_options(rbcx_sweep_avx2 PRIVATE -march=x86-64-v3)
 target_compile_options(rbcx_sweep_avx512 PRIVATE -march=x86-64-v4 -mprefer-vector-width=512
                        --param=vect-partial-vector-usage=2)
+# GCC does not schedule instructions before register allocation on x86 unless asked. The
+# collision is core-bound (one thread: the same MLUPS with the lattice in L3 as in DRAM), and
+# with the pressure-aware scheduler its ~350 instructions per vector run about 10% faster
+# (AVX-512, one thread, 128 x 64 x 64, forced: float 334 -> 373 MLUPS, double 170 -> 190;
+# AVX2 +1-6%). Scheduling reorders, it does not reassociate: the results are the same bits.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  foreach(isa avx2 avx512)
+    target_compile_options(rbcx_sweep_${isa} PRIVATE -fschedule-insns -fsched-pressure)
+  endforeach()
+endif()
 
 add_library(rbcx_lattice STATIC
   lattice/params.cpp
