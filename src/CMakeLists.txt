@@ -13,12 +13,14 @@ target_compile_options(rbcx_sweep_avx512 PRIVATE -march=x86-64-v4 -mprefer-vecto
                        --param=vect-partial-vector-usage=2)
 # GCC does not schedule instructions before register allocation on x86 unless asked. The
 # collision is core-bound (one thread: the same MLUPS with the lattice in L3 as in DRAM), and
-# with the pressure-aware scheduler its ~350 instructions per vector run about 10% faster
-# (AVX-512, one thread, 128 x 64 x 64, forced: float 334 -> 373 MLUPS, double 170 -> 190;
-# AVX2 +1-6%). Scheduling reorders, it does not reassociate: the results are the same bits.
+# with the pressure-aware scheduler, and the register allocator weighing the loop's pressure,
+# its ~350 instructions per vector run 10-25% faster (AVX-512, one thread, 128 x 64 x 64,
+# forced, best of 5, two rounds: float 311, 309 -> 370, 334 MLUPS, double 162, 160 -> 202,
+# 200; the scheduler alone 366, 336 and 188, 173; AVX2 +1-6%). Scheduling and allocation
+# reorder, they do not reassociate: the results are the same bits (scripts/same-results).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   foreach(isa avx2 avx512)
-    target_compile_options(rbcx_sweep_${isa} PRIVATE -fschedule-insns -fsched-pressure)
+    target_compile_options(rbcx_sweep_${isa} PRIVATE -fschedule-insns -fsched-pressure -fira-loop-pressure)
   endforeach()
 endif()
 
