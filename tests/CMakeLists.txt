@@ -38,8 +38,14 @@ rbcx_test(test_membrane_fast fast
   membrane/test_bending_modes.cpp
   membrane/test_penalties.cpp)
 
-set(RBCX_TEST_LIBS rbcx_sim)
+# The Stokes boundary-integral capsule: the lattice-free reference of the capsule validations.
+add_library(rbcx_test_stokes STATIC sim/stokes_capsule.cpp)
+target_link_libraries(rbcx_test_stokes PUBLIC rbcx_membrane)
+rbcx_target_defaults(rbcx_test_stokes)
+
+set(RBCX_TEST_LIBS rbcx_sim rbcx_test_stokes)
 rbcx_test(test_coupling_fast fast
+  sim/test_stokes_capsule.cpp
   coupling/test_ib.cpp
   sim/test_units_diagnostics.cpp
   sim/test_regime.cpp
@@ -47,7 +53,8 @@ rbcx_test(test_coupling_fast fast
 rbcx_test(test_sim_validation validation
   sim/test_capsule.cpp
   sim/test_capsule_neohookean.cpp
-  sim/test_capsule_bending.cpp)
+  sim/test_capsule_bending.cpp
+  sim/test_stokes_capsule_linear.cpp)
 # Capsules at R = 8, 12, 16: on demand (`ctest -L long`).
 rbcx_test(test_capsule_convergence long
   sim/test_capsule_convergence.cpp)

@@ -8,6 +8,8 @@
 #include <string>
 
 #include "capsule_setup.hpp"
+#include "membrane/shapes.hpp"
+#include "stokes_capsule.hpp"
 
 using namespace rbcx;
 
@@ -59,3 +61,39 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"neohookean_Ca0_1", "neo-hookean", 0.1, 0.0, 5.0, 0.382, 0.392},
                       Case{"neohookean_bending_Ca0_05", "neo-hookean", 0.05, 0.0375, 2.0, 0.1334, 0.164}),
     [](const auto& p) { return std::string(p.param.name); });
+
+// Like with like (issue 14): the same membrane in the Stokes limit, with the lattice replaced by
+// the boundary integral of unbounded Stokes flow (stokes_capsule.hpp). The lattice runs at
+// Re = 0.01 (TRT, tau = 2) and both are read the references' way (nodes' D, notes 1.2); the
+// lattice's distance to the boundary integral of its own mesh must shrink from R = 8 (level 3)
+// to R = 12 (level 4): what is left at R = 12 is the lattice's (box, walls, kernel, Re).
+TEST(CapsuleAgainstStokes, NeoHookeanCa01ApproachesTheStokesBoundaryIntegral) {
+  const double G = 0.1, t_end = 3.0;
+  double gap[2];
+  for (int k = 0; k < 2; ++k) {
+    const int level = 3 + k;
+    sim::RunSetup s = validation::sphere_capsule(G, "neo-hookean");
+    s.flow.radius = k == 0 ? 8.0 : 12.0;
+    s.flow.Re = 0.01;
+    s.flow.tau = 2.0;
+    s.collision = lattice::Collision::trt;
+    s.cell.level = level;
+    s.threads = 2;
+    sim::Simulation run(s);
+    run.run_to(t_end);
+    const double D_lattice = stokes::nodes_D(run.positions());
+
+    membrane::CellSpec c;
+    c.shape = membrane::Shape::sphere;
+    c.level = level;
+    c.radius = 1.0;
+    stokes::StokesCapsule bi(membrane::make_cell(c).mesh, membrane::NeoHookean{1.0 / G});
+    const double dt = level == 3 ? 0.01 : 0.005;  // stable below ~ G h (measured: D moves < 0.1% at half dt)
+    while (bi.time() < t_end - 1e-9) bi.step(dt);
+    const double D_stokes = stokes::nodes_D(bi.positions());
+    gap[k] = D_lattice - D_stokes;
+    RecordProperty("D_lattice_level" + std::to_string(level), std::to_string(D_lattice));
+    RecordProperty("D_stokes_level" + std::to_string(level), std::to_string(D_stokes));
+  }
+  EXPECT_LT(std::abs(gap[1]), std::abs(gap[0]));
+}
