@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include "membrane/shapes.hpp"
+
 namespace rbcx::stokes {
 
 namespace {
@@ -128,6 +130,14 @@ void StokesCapsule::step(double dt) {
   const membrane::Points mid = x_ + 0.5 * dt * velocity(x_, forces(x_));
   x_ += dt * velocity(mid, forces(mid));
   t_ += dt;
+}
+
+membrane::Mesh unit_sphere(int level) {
+  membrane::CellSpec c;
+  c.shape = membrane::Shape::sphere;
+  c.level = level;
+  c.radius = 1.0;
+  return membrane::make_cell(c).mesh;
 }
 
 double nodes_D(const membrane::Points& x) {

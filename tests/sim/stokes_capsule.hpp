@@ -42,6 +42,10 @@ class StokesCapsule {
   double t_ = 0.0;
 };
 
+// The initially spherical capsule's reference mesh: the level's icosphere with unit
+// volume-equivalent radius (as the lattice's sphere cell, membrane::make_cell).
+membrane::Mesh unit_sphere(int level);
+
 // The references' D (reference notes 1.2): (r_max - r_min) / (r_max + r_min) of the nodes'
 // distances from their centroid.
 double nodes_D(const membrane::Points& x);

@@ -8,7 +8,6 @@
 #include <string>
 
 #include "capsule_setup.hpp"
-#include "membrane/shapes.hpp"
 #include "stokes_capsule.hpp"
 
 using namespace rbcx;
@@ -83,11 +82,7 @@ TEST(CapsuleAgainstStokes, NeoHookeanCa01ApproachesTheStokesBoundaryIntegral) {
     run.run_to(t_end);
     const double D_lattice = stokes::nodes_D(run.positions());
 
-    membrane::CellSpec c;
-    c.shape = membrane::Shape::sphere;
-    c.level = level;
-    c.radius = 1.0;
-    stokes::StokesCapsule bi(membrane::make_cell(c).mesh, membrane::NeoHookean{1.0 / G});
+    stokes::StokesCapsule bi(stokes::unit_sphere(level), membrane::NeoHookean{1.0 / G});
     const double dt = level == 3 ? 0.01 : 0.005;  // stable below ~ G h (measured: D moves < 0.1% at half dt)
     while (bi.time() < t_end - 1e-9) bi.step(dt);
     const double D_stokes = stokes::nodes_D(bi.positions());

@@ -5,22 +5,13 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "membrane/shapes.hpp"
-#include "sim/diagnostics.hpp"
 #include "stokes_capsule.hpp"
 
 using namespace rbcx;
 using rbcx::stokes::StokesCapsule;
+using rbcx::stokes::unit_sphere;
 
 namespace {
-membrane::Mesh unit_sphere(int level) {
-  membrane::CellSpec c;
-  c.shape = membrane::Shape::sphere;
-  c.level = level;
-  c.radius = 1.0;
-  return membrane::make_cell(c).mesh;
-}
-
 // Each node's third of its triangles' area.
 Eigen::VectorXd node_areas(const membrane::Mesh& m) {
   Eigen::VectorXd a = Eigen::VectorXd::Zero(m.size());

@@ -4,22 +4,12 @@
 
 #include <cmath>
 
-#include "membrane/shapes.hpp"
 #include "sim/diagnostics.hpp"
 #include "stokes_capsule.hpp"
 
 using namespace rbcx;
 using rbcx::stokes::StokesCapsule;
-
-namespace {
-membrane::Mesh unit_sphere(int level) {
-  membrane::CellSpec c;
-  c.shape = membrane::Shape::sphere;
-  c.level = level;
-  c.radius = 1.0;
-  return membrane::make_cell(c).mesh;
-}
-}  // namespace
+using rbcx::stokes::unit_sphere;
 
 // With no load the nodes move with the undisturbed shear exactly; a stiff membrane (G = 0.01) keeps
 // D at the linear theory's 6.25 G (notes 1.1; +-10%, the notes' tolerance) once it is steady
