@@ -1,7 +1,7 @@
 #include "stokes_capsule.hpp"
 
 #include <Eigen/Geometry>
-#include <array>
+#include <algorithm>
 #include <cmath>
 
 #include "membrane/shapes.hpp"
