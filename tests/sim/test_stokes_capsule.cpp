@@ -35,8 +35,9 @@ membrane::Points disturbance(const StokesCapsule& bi, const membrane::Mesh& m, c
 
 // A uniform load q on a sphere is the traction of Stokes drag: it translates rigidly at
 // U = 2 a q / (3 mu) (total force 4 pi a^2 q = 6 pi mu a U). The error is the flat mesh's and
-// the quadrature's, so it must shrink from level 3 to 4; 1% is the level-3 mesh's own area
-// deficit against the sphere (about 0.5%) with room for the quadrature.
+// the quadrature's, so it must shrink from level 3 to 4. The 1% is set from the mesh, not from a
+// run: the level-3 polyhedron of the sphere's volume departs from the sphere by about 0.3% in
+// radius (its nodes sit at 1.0029 a) and 0.1% in area.
 TEST(StokesCapsule, UniformLoadTranslatesAsStokesDrag) {
   double err[2];
   for (int level : {3, 4}) {
