@@ -91,6 +91,10 @@ int cmd_check(int argc, char** argv) {
   std::printf("  cell      %s, %s law C = %g, bending %g (%s, c0 R = %g), level %d (%d nodes), theta0 %g deg\n",
               s.shape.c_str(), s.law.c_str(), s.C, s.bending, s.bending_model.c_str(), s.spontaneous_curvature,
               s.mesh_level, cell.mesh.size(), s.theta0_deg);
+  if (s.force_area != "reference")
+    std::printf("  forces    cell.force_area = \"%s\": elastic forces weighted by each triangle's present area, as "
+                "Basilisk's front tracking does; not the gradient of the strain energy\n",
+                s.force_area.c_str());
   std::printf("  flow      G = %g, Re = %g%s\n", s.G, s.Re, s.Re_auto ? " (auto)" : "");
   std::printf("  lattice   %d^3 cells (box %g R, R = %.3g dx%s), tau = %g (nu = %.4g), %s, kernel %s\n", u.n, s.box,
               s.resolution, s.resolution_match ? ", matched to the mesh" : "", u.tau, u.nu, s.collision.c_str(),

@@ -6,7 +6,7 @@
 
 namespace rbcx::membrane {
 
-ElasticLaw make_law(const std::string& name, double Es, double C) {
+ElasticLaw make_law(const std::string& name, double Es, double C, ForceArea area) {
   if (!(Es > 0.0) || !std::isfinite(Es))
     throw std::invalid_argument("membrane modulus Es must be a positive number, got " + std::to_string(Es));
   const auto kind = find_name(law_names, name);
@@ -14,9 +14,9 @@ ElasticLaw make_law(const std::string& name, double Es, double C) {
   if (*kind == LawKind::skalak) {
     if (!(C > 0.0) || !std::isfinite(C))
       throw std::invalid_argument("cell.C (Skalak area coefficient) must be > 0, got " + std::to_string(C));
-    return Skalak{Es, C};
+    return Skalak{Es, C, area};
   }
-  return NeoHookean{Es};
+  return NeoHookean{Es, area};
 }
 
 const char* law_name(const ElasticLaw& law) {
@@ -64,7 +64,13 @@ double Elasticity::accumulate(const Law& law, const Points& x, Points* f) const 
     if (!f) continue;
     // dI1/de1 = 2 (m11 e1 + m12 e2), dI1/de2 = 2 (m12 e1 + m22 e2);
     // d(det G)/de1 = 2 (g22 e1 - g12 e2), d(det G)/de2 = 2 (g11 e2 - g12 e1).
-    const double a = 2.0 * m.A0 * w.dW_dI1, b = 2.0 * m.A0 * w.dW_dI2 * m.inv_det;
+    double a = 2.0 * m.A0 * w.dW_dI1, b = 2.0 * m.A0 * w.dW_dI2 * m.inv_det;
+    if (law.area == ForceArea::deformed) {
+      // Weighted by the present area A = J A0 instead of A0 (elastic.hpp, ForceArea).
+      const double J = std::sqrt(I2 + 1.0);
+      a *= J;
+      b *= J;
+    }
     const Eigen::Vector3d f1 = -(a * (m.m11 * e1 + m.m12 * e2) + b * (g22 * e1 - g12 * e2));
     const Eigen::Vector3d f2 = -(a * (m.m12 * e1 + m.m22 * e2) + b * (g11 * e2 - g12 * e1));
     contrib_.col(3 * k) = -(f1 + f2);

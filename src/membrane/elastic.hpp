@@ -24,11 +24,28 @@
 
 namespace rbcx::membrane {
 
+// Which area a triangle's corner forces are weighted by (scene key cell.force_area).
+//   reference: F = -A0 dW/dx, the exact gradient of the energy A0 W (W per undeformed area,
+//     the virtual work of Charrier et al. 1989); the default, and the model the tests verify.
+//   deformed: F = -A dW/dx with the triangle's present area A = J A0 (J = sqrt(I2 + 1)), i.e.
+//     every tension J times the law's. This is what the front-tracking capsules of Basilisk
+//     compute (lagrangian_caps/elasticity-ft.h multiplies dW/dlambda by the triangle's current
+//     area; it says it follows Doddi & Bagchi 2008), whose published neo-Hookean runs make the
+//     reference band of reference notes 1.2. It is the gradient of no energy; it exists to
+//     compare like with like with those runs (README, "Capsules in resolution"; issue 14).
+enum class ForceArea { reference, deformed };
+inline constexpr Name<ForceArea> force_area_names[] = {
+    {ForceArea::reference, "reference", "reference area", "forces are the strain energy's gradient (default)"},
+    {ForceArea::deformed, "deformed", "deformed area",
+     "forces weighted by each triangle's present area, as Basilisk's front tracking (not an energy gradient)"},
+};
+
 // Skalak et al. 1973, seed eq. 6: W = Es/12 [ I1^2 + 2 I1 - 2 I2 + C I2^2 ].
 // Small-strain shear modulus Es/3, area modulus Es (1 + 2C)/3 (reference notes, section 0).
 struct Skalak {
   double Es;  // the seed's membrane elasticity Es (energy per area)
   double C;   // area-dilation coefficient (> 0)
+  ForceArea area = ForceArea::reference;
 };
 
 // The Skalak law's principal tension along l1, in units of Es (seed eq. 7):
@@ -50,6 +67,7 @@ inline double skalak_compressive_limit(double C) {
 // principal tension is T1 = Es / (3 l1 l2) (l1^2 - 1/(l1 l2)^2) (Ramanujan & Pozrikidis 1998).
 struct NeoHookean {
   double Es;
+  ForceArea area = ForceArea::reference;
 };
 
 // Adding a law: a struct here, an evaluate() overload, an entry in law_names and make_law().
@@ -61,7 +79,11 @@ inline constexpr Name<LawKind> law_names[] = {
     {LawKind::skalak, "skalak", "Skalak", "Skalak et al. 1973 with area coefficient cell.C (seed eq. 6)"},
     {LawKind::neo_hookean, "neo-hookean", "neo-Hookean", "the thin-shell neo-Hookean law (capsule validations)"},
 };
-ElasticLaw make_law(const std::string& name, double Es, double C);
+ElasticLaw make_law(const std::string& name, double Es, double C, ForceArea area = ForceArea::reference);
+// The force area of a law (either alternative).
+inline ForceArea force_area(const ElasticLaw& law) {
+  return std::visit([](const auto& l) { return l.area; }, law);
+}
 const char* law_name(const ElasticLaw& law);
 
 // W and its partial derivatives with respect to I1 and I2, for one element (V = double) or for

@@ -89,7 +89,13 @@ template <class V, class Law>
     const V I2 = (g11 * g22 - g12 * g12) * in.inv_det - 1.0;
     const LawValueOf<V> w = evaluate(*law, I1, I2);
     elastic = in.A0 * w.W;
-    const V a = 2.0 * in.A0 * w.dW_dI1, b = 2.0 * in.A0 * w.dW_dI2 * in.inv_det;
+    V a = 2.0 * in.A0 * w.dW_dI1, b = 2.0 * in.A0 * w.dW_dI2 * in.inv_det;
+    if (law->area == ForceArea::deformed) {
+      // Weighted by the present area J A0 (elastic.hpp, ForceArea); the same for every lane.
+      const V J = lane_sqrt(I2 + 1.0);
+      a = a * J;
+      b = b * J;
+    }
     // f1 = -(a (m11 e1 + m12 e2) + b (g22 e1 - g12 e2)), f2 = -(a (m12 e1 + m22 e2) + b (g11 e2 - g12 e1))
     const V c11 = a * in.m11 + b * g22, c12 = a * in.m12 - b * g12, c22 = a * in.m22 + b * g11;
     f1x = -(c11 * e1x + c12 * e2x), f1y = -(c11 * e1y + c12 * e2y), f1z = -(c11 * e1z + c12 * e2z);

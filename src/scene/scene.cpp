@@ -58,7 +58,7 @@ std::string choice(const Scene& s, const toml::node& n, const std::string& key, 
 
 // The keys of every section, in the order they are documented.
 const std::map<std::string, std::vector<std::string>> known = {
-    {"cell", {"shape", "aspect", "law", "C", "bending", "bending_model", "spontaneous_curvature", "area_modulus", "volume_modulus", "mesh_level", "theta0_deg", "y0"}},
+    {"cell", {"shape", "aspect", "law", "force_area", "C", "bending", "bending_model", "spontaneous_curvature", "area_modulus", "volume_modulus", "mesh_level", "theta0_deg", "y0"}},
     {"flow", {"G", "Re"}},
     {"domain", {"box", "resolution", "kernel", "collision", "tau", "precision"}},
     {"run", {"t_end", "output_every", "snapshot_every", "checkpoint_every"}},
@@ -192,6 +192,8 @@ Scene parse(const std::string& text, const std::string& source, const std::vecto
     if (!(s.aspect > 0.0 && s.aspect <= 1.0)) fail(s, *n, "cell.aspect", "must be in (0, 1], got " + std::to_string(s.aspect));
   }
   if (auto n = get("cell", "law")) s.law = choice(s, *n, "cell.law", names(membrane::law_names));
+  if (auto n = get("cell", "force_area"))
+    s.force_area = choice(s, *n, "cell.force_area", names(membrane::force_area_names));
   if (auto n = get("cell", "C")) s.C = positive(s, *n, "cell.C");
   if (auto n = get("cell", "bending")) {
     s.bending = number(s, *n, "cell.bending");
@@ -387,6 +389,9 @@ std::string to_toml(const Scene& s) {
                           {"checkpoint_every", s.checkpoint_every}}},
       {"effects", toml::table{{"disable", disable}}},
   };
+  // Written only when not the default, so that the text of every scene that does not use it
+  // stays what it was (results files compare bit for bit across builds: scripts/same-results).
+  if (s.force_area != "reference") t["cell"].as_table()->insert("force_area", s.force_area);
   std::ostringstream out;
   out << t << "\n";
   return out.str();
@@ -408,6 +413,7 @@ sim::RunSetup run_setup(const Scene& s) {
   r.cell.theta0_deg = s.theta0_deg;
   r.y0 = s.y0 * s.resolution;
   r.law = s.law;
+  r.force_area = *find_name(membrane::force_area_names, s.force_area);
   r.C = s.C;
   r.area_modulus = sim::has(s.effects, sim::Effect::area_constraint) ? s.area_modulus : 0.0;
   r.volume_modulus = sim::has(s.effects, sim::Effect::volume_constraint) ? s.volume_modulus : 0.0;

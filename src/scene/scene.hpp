@@ -3,6 +3,8 @@
 // Parsed once, validated, then immutable. Every key has a default; unknown keys are errors.
 //
 //   [cell]    shape = "biconcave" | "sphere" | "spheroid", aspect, law = "skalak" | "neo-hookean",
+//             force_area = "reference" | "deformed" (the area that weights the elastic forces;
+//             "deformed" only to compare with codes that do so, membrane/elastic.hpp),
 //             C, bending (kappa / (Es R^2)), bending_model = "helfrich" | "dihedral",
 //             spontaneous_curvature (c0 R, energy kappa/2 int (2H - c0)^2), area_modulus (kS / Es, global area penalty, or "auto": what
 //             `rbcx check` recommends for the scene's G),
@@ -29,6 +31,7 @@ struct Scene {
   std::string shape = "biconcave";
   double aspect = 0.5;
   std::string law = "skalak";
+  std::string force_area = "reference";  // membrane/elastic.hpp, ForceArea
   double C = 10.0;  // the seed does not state C; 10 keeps RBC area changes to a few percent
   double bending = 0.0;
   std::string bending_model = "helfrich";  // membrane/bending.hpp

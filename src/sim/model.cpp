@@ -40,7 +40,7 @@ void compile_pipeline(Model& m) {
 
 membrane::MembraneParams membrane_params(const RunSetup& s, const LatticeUnits& u) {
   membrane::MembraneParams p;
-  p.law = membrane::make_law(s.law, u.Es, s.C);
+  p.law = membrane::make_law(s.law, u.Es, s.C, s.force_area);
   p.elastic = s.elastic;
   p.bending = {s.bending_model, u.kappa, u.c0};
   // Penalties scale with Es like the elastic law, so they keep their meaning when G changes.
@@ -76,7 +76,7 @@ bool same_dynamics(const RunSetup& a, const RunSetup& b) {
   const Dimensionless &f = a.flow, &g = b.flow;
   return f.G == g.G && f.Re == g.Re && f.bending == g.bending && f.spontaneous_curvature == g.spontaneous_curvature &&
          f.breathing_modulus == g.breathing_modulus && f.radius == g.radius && f.box == g.box && f.tau == g.tau &&
-         a.law == b.law && a.bending_model == b.bending_model && a.C == b.C && a.area_modulus == b.area_modulus &&
+         a.law == b.law && a.force_area == b.force_area && a.bending_model == b.bending_model && a.C == b.C && a.area_modulus == b.area_modulus &&
          a.volume_modulus == b.volume_modulus && a.elastic == b.elastic && a.shear == b.shear && a.kernel == b.kernel &&
          a.collision == b.collision && a.single == b.single;
 }

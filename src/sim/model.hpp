@@ -23,6 +23,7 @@ struct RunSetup {
   Dimensionless flow;
   membrane::CellSpec cell;  // radius is ignored: flow.radius sets it (in lattice spacings)
   std::string law = "skalak";
+  membrane::ForceArea force_area = membrane::ForceArea::reference;
   membrane::BendingModel bending_model = membrane::BendingModel::helfrich;
   double C = 1.0;
   double area_modulus = 0.0;    // kS / Es, global area penalty (0: off)

@@ -84,6 +84,44 @@ TEST(Elasticity, UniaxialAndEquibiaxialTensionsMatchClosedForms) {
   }
 }
 
+// The deformed-area weighting (cell.force_area = "deformed", as Basilisk's front tracking
+// weights dW/dlambda by the triangle's present area): every tension is the law's times the area
+// ratio l1 l2, exactly; in the reference shape nothing changes. Checked in closed form, like the
+// law itself above, before any fluid sees it.
+TEST(Elasticity, DeformedAreaWeightingScalesEachTensionByTheAreaRatio) {
+  const double Es = 2.5;
+  for (auto [l1, l2] : {std::pair{1.3, 1.0}, std::pair{1.1, 1.1}, std::pair{1.6, 0.8}, std::pair{0.9, 1.05}}) {
+    const auto nh = patch_tensions(NeoHookean{Es, ForceArea::deformed}, l1, l2);
+    EXPECT_NEAR(nh[0] / (l1 * l2 * neo_hookean_T1(Es, l1, l2)), 1.0, 1e-12) << l1 << "," << l2;
+    EXPECT_NEAR(nh[1] / (l1 * l2 * neo_hookean_T1(Es, l2, l1)), 1.0, 1e-12) << l1 << "," << l2;
+    const auto sk = patch_tensions(Skalak{Es, 10.0, ForceArea::deformed}, l1, l2);
+    EXPECT_NEAR(sk[0] / (l1 * l2 * skalak_T1(Es, 10.0, l1, l2)), 1.0, 1e-12) << l1 << "," << l2;
+  }
+  // make_law passes the choice on; the default is the energy's gradient.
+  EXPECT_EQ(force_area(make_law("neo-hookean", 1.0, 1.0, ForceArea::deformed)), ForceArea::deformed);
+  EXPECT_EQ(force_area(make_law("skalak", 1.0, 1.0)), ForceArea::reference);
+}
+
+// Weighted per triangle, the forces still sum to no net force or torque (each triangle's share
+// is a rotation-invariant gradient times a number), but they are no longer -grad E: the option
+// is a different model, not a different discretisation of the same one.
+TEST(Elasticity, DeformedAreaWeightingKeepsBalanceButIsNoGradient) {
+  const Cell c = rbc(3);
+  const Points x = perturbed(c.mesh.nodes, 0.05, 11);
+  const Elasticity el(c.mesh, NeoHookean{1.0, ForceArea::deformed});
+  Points f = Points::Zero(3, c.mesh.size());
+  el.add_forces(x, f);
+  EXPECT_LT(f.rowwise().sum().norm(), 1e-12 * f.norm());
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();
+  for (int i = 0; i < c.mesh.size(); ++i) torque += Eigen::Vector3d(x.col(i)).cross(Eigen::Vector3d(f.col(i)));
+  EXPECT_LT(torque.norm(), 1e-12 * f.norm());
+  const Points g = fd_forces(x, [&](const Points& y) { return el.energy(y); }, 1e-6);
+  EXPECT_GT(relative_error(f, g), 1e-3);
+  Points f0 = Points::Zero(3, c.mesh.size());
+  Elasticity(c.mesh, NeoHookean{1.0, ForceArea::deformed}).add_forces(c.mesh.nodes, f0);
+  EXPECT_LT(f0.cwiseAbs().maxCoeff(), 1e-14);
+}
+
 // Compressed equally in both directions, the Skalak patch's tension (from its nodal forces) has a
 // minimum, the law's compressive limit: -1.43 Es at C = 10 (l = 0.740), -6.56 Es at C = 50.
 // Past it a region shrinks with less force (issue 15: why swinging cells without bending fold).

@@ -119,6 +119,13 @@ TEST(Membrane, OnePassEqualsTheTermsOneByOne) {
   cases.push_back(only_volume);
   MembraneParams elastic_only{Skalak{1.0, 1.0}};
   cases.push_back(elastic_only);
+  // The deformed-area weighting (elastic.hpp, ForceArea) in the vector lanes as in Elasticity.
+  MembraneParams nh_deformed = nh;
+  nh_deformed.law = NeoHookean{1.0, ForceArea::deformed};
+  cases.push_back(nh_deformed);
+  MembraneParams skalak_deformed = elastic_only;
+  skalak_deformed.law = Skalak{1.0, 10.0, ForceArea::deformed};
+  cases.push_back(skalak_deformed);
   for (std::size_t c = 0; c < cases.size(); ++c) {
     const MembraneParams& p = cases[c];
     EnergyBudget ref_e;

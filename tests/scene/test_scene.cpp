@@ -53,6 +53,20 @@ TEST(Scene, BendingModelAndSpontaneousCurvature) {
   EXPECT_THAT(error_of("[cell]\nspontaneous_curvature = \"flat\"\n"), HasSubstr("cell.spontaneous_curvature must be a number"));
 }
 
+// cell.force_area: "reference" by default, written back only when set, so every other scene's
+// text (stored in its results) stays what it was; the law the model builds carries it.
+TEST(Scene, ForceArea) {
+  const scene::Scene d = scene::parse("[cell]\nlaw = \"neo-hookean\"\n", "t");
+  EXPECT_EQ(d.force_area, "reference");
+  EXPECT_EQ(scene::run_setup(d).force_area, membrane::ForceArea::reference);
+  EXPECT_EQ(scene::to_toml(d).find("force_area"), std::string::npos);
+  const scene::Scene s = scene::parse("[cell]\nlaw = \"neo-hookean\"\nforce_area = \"deformed\"\n", "t");
+  EXPECT_EQ(scene::run_setup(s).force_area, membrane::ForceArea::deformed);
+  EXPECT_EQ(scene::parse(scene::to_toml(s), "round trip").force_area, "deformed");
+  EXPECT_THAT(error_of("[cell]\nforce_area = \"current\"\n"),
+              HasSubstr("test.toml:2:14: cell.force_area is \"current\"; allowed: \"reference\", \"deformed\""));
+}
+
 TEST(Scene, UnknownKeysAndSectionsAreErrorsWithTheirLine) {
   EXPECT_THAT(error_of("[cell]\nshape = \"sphere\"\nshapee = 1\n"),
               HasSubstr("test.toml:3:1: cell.shapee is not a key of [cell]; its keys are shape, aspect"));
