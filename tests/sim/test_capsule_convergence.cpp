@@ -92,3 +92,34 @@ TEST(CapsuleAgainstStokes, NeoHookeanCa01ApproachesTheStokesBoundaryIntegral) {
   }
   EXPECT_LT(std::abs(gap[1]), std::abs(gap[0]));
 }
+
+// Like with like with the band's own code (issue 14). Basilisk's nh_shear.c (the notes' 1.2
+// source): an 8 a box between moving walls, Re = 0.01, a = 16 grid spacings (MAXLEVEL 7), 2562
+// nodes (LAG_LEVEL 4), D read from the nodes; and its membrane force, which multiplies dW/dlambda
+// by each triangle's present area (lagrangian_caps/elasticity-ft.h; here cell.force_area =
+// "deformed", membrane/elastic.hpp). Given that set-up and that force, the lattice must follow
+// Basilisk's fine run (high_res_ca0.1.txt) at t* = 0.5, 1, 2, 3 within the difference between
+// its fine and coarse runs at steady state (0.382 against 0.375, 1.8%: the reference's own
+// spread; it has no other). One R = 16 run, about 20 minutes on 2 cores: on demand only.
+TEST(CapsuleLikeBasilisk, NeoHookeanCa01WithItsForceWeightingFollowsItsFineRun) {
+  const double G = 0.1;
+  sim::RunSetup s = validation::sphere_capsule(G, "neo-hookean");
+  s.force_area = membrane::ForceArea::deformed;
+  s.flow.radius = 16.0;
+  s.flow.box = 8.0;
+  s.flow.Re = 0.01;
+  s.flow.tau = 2.0;  // TRT at tau = 2: a third of BGK's steps at tau = 1, the same D (README)
+  s.collision = lattice::Collision::trt;
+  s.cell.level = 4;
+  s.threads = 2;
+  sim::Simulation run(s);
+  const double t[4] = {0.5, 1.0, 2.0, 3.0};
+  const double basilisk[4] = {0.2045, 0.3123, 0.3754, 0.382};
+  const double spread = 0.382 / 0.375 - 1.0;
+  for (int k = 0; k < 4; ++k) {
+    run.run_to(t[k]);
+    const double D = stokes::nodes_D(run.positions());
+    RecordProperty("D_t" + std::to_string(t[k]), std::to_string(D));
+    EXPECT_NEAR(D / basilisk[k], 1.0, spread) << "t* = " << t[k];
+  }
+}
