@@ -202,7 +202,8 @@ int serve(const ServeArgs& args) {
   look.height = args.height;
   Pointer pointer;
   std::size_t next_view = 0;
-  render::Image previous;
+  // This frame and the last one sent, kept between frames (their storage is reused).
+  render::Image img, previous;
   long rendered = 0;
   int viewers = 0;
   view::NodeScalar scale_of = view::NodeScalar::none;
@@ -321,7 +322,6 @@ int serve(const ServeArgs& args) {
     // Nobody watching: no pixels (the status still follows the solver, below).
     const bool watched = server->clients() > 0;
     const auto r0 = std::chrono::steady_clock::now();
-    render::Image img;
     if (watched) {
       // The frame: the cell on the left, the panel on the right (as `rbcx play` lays it out).
       view::ViewOptions o = look;
@@ -341,7 +341,7 @@ int serve(const ServeArgs& args) {
       frame.width = args.width;
       frame.height = args.height;
       const auto r1 = std::chrono::steady_clock::now();
-      img = renderer.render(frame, widgets);
+      renderer.render_into(frame, img, widgets);
       ++rendered;
       if (debug && rendered % 30 == 0)
         std::fprintf(stderr, "serve: draw lists %.1f ms, render %.1f ms\n",
@@ -371,8 +371,8 @@ int serve(const ServeArgs& args) {
     }
     // Only a picture that changed goes out.
     if (watched && img.rgba != previous.rgba) {
-      previous = img;
-      encoder.submit(std::move(img));
+      std::swap(previous, img);
+      encoder.submit(previous);
     }
   }
   // A recording still open is written, whole, before the session stops.

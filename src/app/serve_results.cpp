@@ -70,7 +70,8 @@ int serve_results(const ServeArgs& args) {
   long rendered = 0;
   int viewers = -1;
   std::string last_export;
-  render::Image previous;
+  // This frame and the last one sent, kept between frames (their storage is reused).
+  render::Image img, previous;
   auto last_step = std::chrono::steady_clock::now();
 
   // A colour map's scale spans the whole run, so colours compare between snapshots.
@@ -148,9 +149,8 @@ int serve_results(const ServeArgs& args) {
     if (pv.snapshot != loaded) shown = load_snapshot(reader, static_cast<std::size_t>(pv.snapshot)), loaded = pv.snapshot;
     pv.t_star = shown.t_star, pv.D_xy = shown.D_xy, pv.theta_deg = shown.theta_deg;
     const auto r0 = std::chrono::steady_clock::now();
-    render::Image img;
     if (viewers > 0) {
-      img = renderer.render(view_of(shown, args.width - static_cast<int>(panel_width)), widgets);
+      renderer.render_into(view_of(shown, args.width - static_cast<int>(panel_width)), img, widgets);
       ++rendered;
     } else {
       renderer.ui_only(args.width, args.height, widgets);
@@ -167,8 +167,8 @@ int serve_results(const ServeArgs& args) {
                   render_ms);
     }
     if (viewers > 0 && img.rgba != previous.rgba) {
-      previous = img;
-      encoder.submit(std::move(img));
+      std::swap(previous, img);
+      encoder.submit(previous);
     }
   }
   std::printf("rbcx serve: stopping; exports in %s\n", out.c_str());

@@ -57,10 +57,11 @@ Encoder::~Encoder() {
   thread_.join();
 }
 
-void Encoder::submit(render::Image img) {
+void Encoder::submit(const render::Image& img) {
   {
     std::lock_guard<std::mutex> g(m_);
-    slot_ = std::move(img);
+    slot_.width = img.width, slot_.height = img.height;
+    slot_.rgba.assign(img.rgba.begin(), img.rgba.end());
     full_ = true;
   }
   cv_.notify_all();
@@ -68,13 +69,13 @@ void Encoder::submit(render::Image img) {
 
 void Encoder::loop() {
   render::JpegEncoder jpeg(80);
+  render::Image img;  // swapped with the slot: both keep their storage
   for (;;) {
-    render::Image img;
     {
       std::unique_lock<std::mutex> l(m_);
       cv_.wait(l, [&] { return stop_ || full_; });
       if (stop_) return;
-      img = std::move(slot_);
+      std::swap(img, slot_);
       full_ = false;
     }
     auto bytes = std::make_shared<const std::vector<std::uint8_t>>(jpeg.encode(img));

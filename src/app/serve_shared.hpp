@@ -43,11 +43,13 @@ std::unique_ptr<serve::Server> open_server(const ServeArgs& a, std::function<std
                                            const std::string& what, const std::string& out);
 
 // Encodes the newest rendered image on its own thread; an image not yet taken is replaced.
+// submit() copies into a slot whose storage is kept (as the encoder's own image is), so a frame
+// costs a copy into warm pages and no allocation.
 class Encoder {
  public:
   explicit Encoder(serve::Server& s);
   ~Encoder();
-  void submit(render::Image img);
+  void submit(const render::Image& img);
   long encoded() const { return encoded_; }
   long last_bytes() const { return last_bytes_; }
 

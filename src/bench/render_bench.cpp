@@ -43,16 +43,17 @@ view::Snapshot bench_snapshot() {
   return s;
 }
 
-RenderBenchResult bench_render(int width, int height, double seconds) {
+RenderBenchResult bench_render(int width, int height, double seconds, int msaa) {
   RenderBenchResult r;
   r.width = width;
   r.height = height;
+  r.msaa = msaa;
   const view::Snapshot s = bench_snapshot();
   r.nodes = static_cast<int>(s.positions.cols());
   view::ViewOptions o;
   o.width = width;
   o.height = height;
-  render::Renderer renderer;
+  render::Renderer renderer(render::RendererOptions{msaa});
   view::Frame empty;
   empty.width = width;
   empty.height = height;
@@ -67,7 +68,7 @@ RenderBenchResult bench_render(int width, int height, double seconds) {
     const view::Frame f = view::view_3d(s, o);
     view_total += ms_since(t0);
     t0 = clock::now();
-    img = renderer.render(f);
+    renderer.render_into(f, img);  // as a live loop draws: its image kept
     draw_total += ms_since(t0);
     ++r.frames;
   } while (ms_since(start) < 1e3 * seconds);
@@ -75,8 +76,9 @@ RenderBenchResult bench_render(int width, int height, double seconds) {
   r.draw_ms = draw_total / r.frames;
   int n_empty = 0;
   const auto t_empty = clock::now();
+  render::Image blank;
   do {
-    renderer.render(empty);
+    renderer.render_into(empty, blank);
     ++n_empty;
   } while (ms_since(t_empty) < 250.0 * seconds);
   r.empty_ms = ms_since(t_empty) / n_empty;

@@ -8,7 +8,7 @@
 namespace rbcx::perf {
 
 struct RenderBenchResult {
-  int width = 0, height = 0, nodes = 0, frames = 0;
+  int width = 0, height = 0, nodes = 0, frames = 0, msaa = 4;
   double view_ms = 0, draw_ms = 0, empty_ms = 0;       // per frame
   double png_fast_ms = 0, png_default_ms = 0;          // per frame, one encoding thread
   double fps = 0;                                      // 1000 / (view_ms + draw_ms): PNGs go off-thread
@@ -16,7 +16,8 @@ struct RenderBenchResult {
   double empty_ratio = 0;                              // (view_ms + draw_ms) / empty_ms
 };
 
-RenderBenchResult bench_render(int width, int height, double seconds);
+// msaa: samples per pixel of the renderer (4: `rbcx render`'s default; 1: `rbcx serve`'s live frames).
+RenderBenchResult bench_render(int width, int height, double seconds, int msaa = 4);
 
 // The benchmark's frame content: a level-4 biconcave cell at 30 deg with a vortex-like flow slice
 // (also what warms the renderer up before `rbcx bench play` starts its clock).

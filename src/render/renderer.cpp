@@ -34,6 +34,7 @@ struct Renderer::Gl {
   GLuint resolve_fbo = 0, resolve_colour = 0;
   GLuint font_texture = 0;
   std::vector<ImFont*> fonts;
+  std::vector<std::uint8_t> readback;  // bottom-up rows, kept between frames (no page faults)
 };
 
 Renderer::Renderer(RendererOptions o) : opt_(o), ctx_(make_offscreen_context()), gl_(std::make_unique<Gl>()) {
@@ -99,7 +100,10 @@ Renderer::~Renderer() {
 
 std::string Renderer::description() const { return ctx_->description(); }
 
-// Framebuffers for a frame size: multisampled colour and depth, and a plain one to resolve into.
+// Framebuffers for a frame size. With multisampling: multisampled colour and depth, and a plain
+// one to resolve into. Without (msaa 1, the live frames): one plain framebuffer that is drawn and
+// read directly, since a resolve blit of a single sample is a full-frame copy (3-7 ms in llvmpipe
+// at 1280x720, more than the clear).
 void Renderer::resize(int w, int h) {
   if (w == width_ && h == height_) return;
   if (w <= 0 || h <= 0 || w > max_size_ || h > max_size_)
@@ -110,24 +114,36 @@ void Renderer::resize(int w, int h) {
   glDeleteRenderbuffers(1, &gl_->msaa_colour);
   glDeleteRenderbuffers(1, &gl_->msaa_depth);
   glDeleteRenderbuffers(1, &gl_->resolve_colour);
+  gl_->msaa_fbo = gl_->resolve_fbo = gl_->msaa_colour = gl_->msaa_depth = gl_->resolve_colour = 0;
+  const bool multisampled = opt_.msaa > 1;
+  auto storage = [&](GLenum format) {
+    if (multisampled)
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, opt_.msaa, format, w, h);
+    else
+      glRenderbufferStorage(GL_RENDERBUFFER, format, w, h);
+  };
   glGenRenderbuffers(1, &gl_->msaa_colour);
   glBindRenderbuffer(GL_RENDERBUFFER, gl_->msaa_colour);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, opt_.msaa, GL_RGBA8, w, h);
+  storage(GL_RGBA8);
   glGenRenderbuffers(1, &gl_->msaa_depth);
   glBindRenderbuffer(GL_RENDERBUFFER, gl_->msaa_depth);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, opt_.msaa, GL_DEPTH_COMPONENT24, w, h);
+  storage(GL_DEPTH_COMPONENT24);
   glGenFramebuffers(1, &gl_->msaa_fbo);
   glBindFramebuffer(GL_FRAMEBUFFER, gl_->msaa_fbo);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, gl_->msaa_colour);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, gl_->msaa_depth);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw std::invalid_argument("cannot make a " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer");
-  glGenRenderbuffers(1, &gl_->resolve_colour);
-  glBindRenderbuffer(GL_RENDERBUFFER, gl_->resolve_colour);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
-  glGenFramebuffers(1, &gl_->resolve_fbo);
-  glBindFramebuffer(GL_FRAMEBUFFER, gl_->resolve_fbo);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, gl_->resolve_colour);
+  if (multisampled) {
+    glGenRenderbuffers(1, &gl_->resolve_colour);
+    glBindRenderbuffer(GL_RENDERBUFFER, gl_->resolve_colour);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+    glGenFramebuffers(1, &gl_->resolve_fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, gl_->resolve_fbo);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, gl_->resolve_colour);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw std::invalid_argument("cannot make a " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer");
+  }
   width_ = w;
   height_ = h;
 }
@@ -311,6 +327,12 @@ void Renderer::ui_only(int width, int height, const std::function<void()>& widge
 }
 
 Image Renderer::render(const view::Frame& f, const std::function<void()>& widgets) {
+  Image img;
+  render_into(f, img, widgets);
+  return img;
+}
+
+void Renderer::render_into(const view::Frame& f, Image& img, const std::function<void()>& widgets) {
   ctx_->make_current();
   resize(f.width, f.height);
   glBindFramebuffer(GL_FRAMEBUFFER, gl_->msaa_fbo);
@@ -320,23 +342,26 @@ Image Renderer::render(const view::Frame& f, const std::function<void()>& widget
   for (const view::Panel& p : f.panels)
     if (p.has_scene) draw_scene(p, f.height);
   draw_overlay(f, widgets);
-  // Resolve the samples, read back, and flip to top-down rows (the one flip).
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->msaa_fbo);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->resolve_fbo);
-  glBlitFramebuffer(0, 0, f.width, f.height, 0, 0, f.width, f.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->resolve_fbo);
-  Image img;
+  // Resolve the samples (when there are several), read back, and flip to top-down rows (the one flip).
+  if (opt_.msaa > 1) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->msaa_fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->resolve_fbo);
+    glBlitFramebuffer(0, 0, f.width, f.height, 0, 0, f.width, f.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->resolve_fbo);
+  } else {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->msaa_fbo);
+  }
   img.width = f.width;
   img.height = f.height;
-  img.rgba.resize(4 * static_cast<std::size_t>(f.width) * f.height);
-  std::vector<std::uint8_t> up(img.rgba.size());
+  const std::size_t bytes = 4 * static_cast<std::size_t>(f.width) * f.height;
+  img.rgba.resize(bytes);
+  gl_->readback.resize(bytes);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, f.width, f.height, GL_RGBA, GL_UNSIGNED_BYTE, up.data());
+  glReadPixels(0, 0, f.width, f.height, GL_RGBA, GL_UNSIGNED_BYTE, gl_->readback.data());
   const std::size_t row = 4 * static_cast<std::size_t>(f.width);
   for (int y = 0; y < f.height; ++y)
-    std::copy_n(up.data() + row * (f.height - 1 - y), row, img.rgba.data() + row * y);
+    std::copy_n(gl_->readback.data() + row * (f.height - 1 - y), row, img.rgba.data() + row * y);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  return img;
 }
 
 }  // namespace rbcx::render

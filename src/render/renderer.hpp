@@ -29,6 +29,10 @@ class Renderer {
   // Draws the frame; `widgets` (optional) is called inside an ImGui frame to add a panel.
   // Throws std::invalid_argument for a size the GL cannot hold.
   Image render(const view::Frame& f, const std::function<void()>& widgets = {});
+  // The same into `img`, whose storage is reused when the size is unchanged: a live loop that
+  // keeps its images touches no fresh pages per frame (a new 3.7 MB buffer at 1280x720 cost up to
+  // 15 ms of page faults).
+  void render_into(const view::Frame& f, Image& img, const std::function<void()>& widgets = {});
   // One ImGui frame of `widgets` that draws nothing: live input (a press, then its release) needs
   // a frame per change to be seen, and only the last one needs pixels. The ImGui context is
   // current on this thread from construction, so the caller feeds ImGui::GetIO() beforehand.

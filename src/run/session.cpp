@@ -154,7 +154,7 @@ Frame Session::make_frame(long index) {
   f.t_star = t_offset_ + sim.t_star();
   f.t_end = t_end_;
   f.steps = sim.steps();
-  const sim::Diagnostics d = sim.diagnostics();
+  const sim::Diagnostics d = sim.frame_diagnostics();  // what a frame shows, no more
   const bool slice = opt_.frame_slices && sim::has(sc.effects, sim::Effect::flow_field);
   if (slice) ++slices_;
   f.snapshot = snapshot_of(sim, sc, d, slice);

@@ -26,4 +26,10 @@ struct Diagnostics {
 
 Diagnostics diagnostics(const Model& m, const State& s);
 
+// Only what a live frame shows: t*, the shear-plane section, the marker's angle, volume and
+// area. The rest (the inertia ellipsoid, energies, mesh quality, the fluid's mass, a pass over
+// the whole lattice) is left NaN: a frame is made up to 30 times a second, an output far less
+// often, and at level 3 the mass alone cost the solver about a tenth of its steps.
+Diagnostics frame_diagnostics(const Model& m, const State& s);
+
 }  // namespace rbcx::sim

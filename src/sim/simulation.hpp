@@ -93,6 +93,7 @@ class Simulation {
     return visit_lattice([](const auto& l) { return l.wall_speed(); });
   }
   Diagnostics diagnostics() const { return sim::diagnostics(model_, state_); }
+  Diagnostics frame_diagnostics() const { return sim::frame_diagnostics(model_, state_); }
   StepTimes times() const;
   // The step's stages, compiled from the setup's effects (pipeline.hpp), and the wall clock
   // spent in each since construction (the same order).

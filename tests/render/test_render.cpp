@@ -36,6 +36,26 @@ bool is_background(const std::uint8_t* p) { return p[0] > 250 && p[1] > 250 && p
 double edge(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
   return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
 }
+// The CPU's answer: pixel centres inside any projected triangle.
+std::vector<char> cpu_cover(const view::Snapshot& s, const view::Camera& cam, int width, int height) {
+  std::vector<char> cover(static_cast<std::size_t>(width) * height, 0);
+  for (const auto& t : s.triangles) {
+    Eigen::Vector2d q[3];
+    for (int k = 0; k < 3; ++k)
+      q[k] = view::project(cam, s.positions.col(t[k]).cast<float>(), float(width), float(height)).head<2>().cast<double>();
+    const int x0 = std::max(0, static_cast<int>(std::floor(std::min({q[0].x(), q[1].x(), q[2].x()}))));
+    const int x1 = std::min(width - 1, static_cast<int>(std::ceil(std::max({q[0].x(), q[1].x(), q[2].x()}))));
+    const int y0 = std::max(0, static_cast<int>(std::floor(std::min({q[0].y(), q[1].y(), q[2].y()}))));
+    const int y1 = std::min(height - 1, static_cast<int>(std::ceil(std::max({q[0].y(), q[1].y(), q[2].y()}))));
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const Eigen::Vector2d c(x + 0.5, y + 0.5);
+        const double e0 = edge(q[0], q[1], c), e1 = edge(q[1], q[2], c), e2 = edge(q[2], q[0], c);
+        if ((e0 >= 0 && e1 >= 0 && e2 >= 0) || (e0 <= 0 && e1 <= 0 && e2 <= 0)) cover[static_cast<std::size_t>(y) * width + x] = 1;
+      }
+  }
+  return cover;
+}
 render::Renderer& renderer() {
   static render::Renderer r;
   return r;
@@ -69,24 +89,7 @@ TEST(Render3d, SilhouetteCoversTheCpuProjection) {
   view::Frame f = view::view_3d(s, o);
   f.panels[0].scene.lines.clear();  // only the membrane (and the marker on it)
   const render::Image img = renderer().render(f);
-  // The CPU's answer: pixel centres inside any projected triangle.
-  const view::Camera& cam = f.panels[0].scene.camera;
-  std::vector<char> cover(static_cast<std::size_t>(o.width) * o.height, 0);
-  for (const auto& t : s.triangles) {
-    Eigen::Vector2d q[3];
-    for (int k = 0; k < 3; ++k)
-      q[k] = view::project(cam, s.positions.col(t[k]).cast<float>(), float(o.width), float(o.height)).head<2>().cast<double>();
-    const int x0 = std::max(0, static_cast<int>(std::floor(std::min({q[0].x(), q[1].x(), q[2].x()}))));
-    const int x1 = std::min(o.width - 1, static_cast<int>(std::ceil(std::max({q[0].x(), q[1].x(), q[2].x()}))));
-    const int y0 = std::max(0, static_cast<int>(std::floor(std::min({q[0].y(), q[1].y(), q[2].y()}))));
-    const int y1 = std::min(o.height - 1, static_cast<int>(std::ceil(std::max({q[0].y(), q[1].y(), q[2].y()}))));
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) {
-        const Eigen::Vector2d c(x + 0.5, y + 0.5);
-        const double e0 = edge(q[0], q[1], c), e1 = edge(q[1], q[2], c), e2 = edge(q[2], q[0], c);
-        if ((e0 >= 0 && e1 >= 0 && e2 >= 0) || (e0 <= 0 && e1 <= 0 && e2 <= 0)) cover[static_cast<std::size_t>(y) * o.width + x] = 1;
-      }
-  }
+  const std::vector<char> cover = cpu_cover(s, f.panels[0].scene.camera, o.width, o.height);
   long gl = 0, cpu = 0;
   int gx0 = o.width, gx1 = -1, gy0 = o.height, gy1 = -1, cx0 = o.width, cx1 = -1, cy0 = o.height, cy1 = -1;
   for (int y = 0; y < o.height; ++y)
@@ -197,4 +200,50 @@ TEST(Render, RefusesSizesTheGlCannotHold) {
   f.width = renderer().max_size() + 1;
   f.height = 16;
   EXPECT_THROW(renderer().render(f), std::invalid_argument);
+}
+
+// Live frames (`rbcx serve`) are single-sampled: drawn and read back from one framebuffer with
+// no resolve pass, into an image whose storage a loop keeps. The same membrane covers the same
+// pixels as the multisampled frame (within its anti-aliased ring), the depth test still hides
+// the far side, and a second frame lands in the same buffer with the same pixels render() gives.
+TEST(Render3d, SingleSampledFramesDrawDirectlyIntoAKeptImage) {
+  const view::Snapshot s = sphere(3, 1.0);
+  view::ViewOptions o;
+  o.width = 480;
+  o.height = 360;
+  o.flow = view::Flow::off;
+  o.caption = false;
+  o.orbit.azimuth_deg = 90;  // the marker at (1, 0, 0) faces the camera
+  o.orbit.elevation_deg = 0;
+  view::Frame f = view::view_3d(s, o);
+  f.panels[0].scene.lines.clear();  // only the membrane (and the marker on it)
+  render::Renderer live(render::RendererOptions{1});
+  render::Image img;
+  live.render_into(f, img);
+  const std::uint8_t* storage = img.rgba.data();
+  live.render_into(f, img);
+  EXPECT_EQ(img.rgba.data(), storage) << "a frame of the same size reallocated its image";
+  EXPECT_EQ(img.rgba, live.render(f).rgba);
+  // One sample per pixel: no anti-aliased ring, so the pixels are the CPU's cover to a few
+  // along the edges (the rasteriser's tie rules), and fewer than the multisampled frame's.
+  const std::vector<char> cover = cpu_cover(s, f.panels[0].scene.camera, o.width, o.height);
+  const render::Image smooth = renderer().render(f);
+  long n1 = 0, n4 = 0, cpu = 0;
+  for (int y = 0; y < o.height; ++y)
+    for (int x = 0; x < o.width; ++x) {
+      n1 += !is_background(img.pixel(x, y)), n4 += !is_background(smooth.pixel(x, y));
+      cpu += cover[static_cast<std::size_t>(y) * o.width + x];
+    }
+  ASSERT_GT(cpu, 5000);
+  EXPECT_NEAR(static_cast<double>(n1) / cpu, 1.0, 0.005);
+  EXPECT_LT(n1, n4);
+  const Eigen::Vector3f m = view::project(f.panels[0].scene.camera, s.positions.col(s.marker).cast<float>(), 480, 360);
+  const std::uint8_t* p = img.pixel(static_cast<int>(m.x()), static_cast<int>(m.y()));
+  EXPECT_GT(p[1], 0.8 * p[0]) << "the marker in front: " << int(p[0]) << " " << int(p[1]);
+  // From the other side the membrane hides the marker: only its ghost (35% opaque) tints it.
+  o.orbit.azimuth_deg = -90;
+  live.render_into(view::view_3d(s, o), img);
+  EXPECT_EQ(img.rgba.data(), storage);
+  const std::uint8_t* q = img.pixel(static_cast<int>(o.width - m.x()), static_cast<int>(m.y()));
+  EXPECT_LT(q[1], 0.6 * q[0]) << "the marker behind the membrane showed through: " << int(q[0]) << " " << int(q[1]);
 }

@@ -3,6 +3,7 @@
 // Membrane::forces bit for bit; shear off is a cell at rest in still fluid.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 #include <string>
 
@@ -117,4 +118,25 @@ TEST(Pipeline, ShearOffIsACellAtRestInStillFluid) {
   sim::Simulation sheared(setup({"bending"}));
   sheared.run(50);
   EXPECT_GT((sheared.positions() - x0).lpNorm<Eigen::Infinity>(), 1e-4);
+}
+
+// A live frame measures only what it shows (promise 3): those values are the full
+// diagnostics' bit for bit, and what it leaves out (a pass over the lattice among them) is NaN,
+// so a caller that reads them sees it was not measured instead of a plausible zero.
+TEST(Pipeline, FrameDiagnosticsAreTheFullOnesWithoutTheLatticePass) {
+  sim::Simulation s(setup());
+  s.run(20);
+  const sim::Diagnostics full = s.diagnostics(), frame = s.frame_diagnostics();
+  EXPECT_EQ(frame.t_star, full.t_star);
+  EXPECT_EQ(frame.section.D_xy, full.section.D_xy);
+  EXPECT_EQ(frame.section.theta_deg, full.section.theta_deg);
+  EXPECT_EQ(frame.marker_angle_deg, full.marker_angle_deg);
+  EXPECT_EQ(frame.volume_rel, full.volume_rel);
+  EXPECT_EQ(frame.area_rel, full.area_rel);
+  EXPECT_GT(full.section.D_xy, 0.0);
+  EXPECT_TRUE(std::isfinite(full.lattice_mass) && std::isfinite(full.energy.total()) && full.min_angle_deg > 0);
+  EXPECT_TRUE(std::isnan(frame.lattice_mass));
+  EXPECT_TRUE(std::isnan(frame.energy.total()));
+  EXPECT_TRUE(std::isnan(frame.min_angle_deg));
+  EXPECT_TRUE(std::isnan(frame.ellipsoid.D_xy));
 }
