@@ -20,13 +20,16 @@ namespace fs = std::filesystem;
 
 namespace {
 const char* serve_bench_usage =
-    "usage: rbcx bench serve [--scene FILE] [--set k=v]... [--seconds S] [--threads T]\n"
+    "usage: rbcx bench serve [--scene FILE] [--set k=v]... [--seconds S] [--threads T] [--fps N]\n"
     "Drives the page of `rbcx serve` in headless chromium (Playwright from tests/browser; run\n"
     "scripts/test or `npm ci` there once) while the solver runs the scene (default: the validation\n"
     "case at level 3) and prints one JSON line: frames per second in the page at 1280x720, bytes\n"
     "per frame, the latency from a G-slider press to the first frame that shows it (median of 8),\n"
     "and the solver's steps/s with and without a viewer (S seconds each, twice, alternately;\n"
-    "default 10) with their ratio. Goals (issue 17): >= 20 fps, < 150 ms, ratio > 0.85.\n";
+    "default 10) with their ratio; then the same with a remote viewer (`remote_viewer`: frames taken\n"
+    "off the socket in a blank page, not decoded or drawn here, as a browser on another machine).\n"
+    "--fps N goes to `rbcx serve` (its live frame cap, default 30).\n"
+    "Goals (issue 17): >= 20 fps, < 150 ms, ratio > 0.85.\n";
 }  // namespace
 
 int bench_serve_cmd(int argc, char** argv) {
@@ -43,6 +46,8 @@ int bench_serve_cmd(int argc, char** argv) {
       seconds = std::to_string(seconds_arg(args.value()));
     else if (args.arg() == "--threads")
       serve_args.push_back("--threads"), serve_args.push_back(args.value());
+    else if (args.arg() == "--fps")
+      serve_args.push_back("--fps"), serve_args.push_back(args.value());
     else
       args.unknown();
   }

@@ -3,9 +3,11 @@
 // with the real ImGui panel and feeds it the browser's input, an encoder thread turns frames
 // into JPEG, and civetweb's threads carry them out (serve/server.hpp). Rendering yields to the
 // solver (nice 10), as in `rbcx play`.
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -42,7 +44,7 @@ namespace {
 
 const char* serve_usage =
     "usage: rbcx serve [SCENE.toml | RECORDING.toml | RESULTS.h5] [--port 8080] [--host 127.0.0.1]\n"
-    "                  [--set key=value]... [--out DIR] [--threads T] [--size WxH]\n"
+    "                  [--set key=value]... [--out DIR] [--threads T] [--size WxH] [--fps N]\n"
     "Starts a live session, paused at t* = 0, and serves one page to drive it from a browser: the\n"
     "frames are rendered here offscreen with the panel, and the page sends pointer, wheel and key\n"
     "events back into it (drag outside the panel to orbit, wheel to zoom). It prints the URL with a\n"
@@ -51,7 +53,9 @@ const char* serve_usage =
     "the panel writes DIR/recording_N.toml, which `rbcx play` replays step for step. The session\n"
     "writes DIR/results.h5 and checkpoint.h5 (DIR defaults to rbcx-out/serve-NAME). A results file\n"
     "is shown as a saved run: a timeline over its snapshots, views, colour maps, PNG and movie\n"
-    "export into DIR. --port 0 picks a free port. Ctrl-C stops it; every file is written whole.\n";
+    "export into DIR. --port 0 picks a free port. Ctrl-C stops it; every file is written whole.\n"
+    "--fps N (1 to 60, default 30): live frames drawn per second at most while the solver runs;\n"
+    "each costs the solver CPU time (see `rbcx bench serve`), input is answered at once either way.\n";
 
 // A recording names its scene at the top level (`scene = "..."`); a scene file has none.
 bool is_recording(const std::string& path) {
@@ -142,7 +146,7 @@ int serve(const ServeArgs& args) {
 
   run::SessionOptions so;
   so.frame_every = 0.02;
-  so.frame_every_seconds = 1.0 / 30;
+  so.frame_every_seconds = 1.0 / args.fps;
   so.lossless = false;
   so.threads = args.threads;
   so.start_paused = true;
@@ -274,14 +278,27 @@ int serve(const ServeArgs& args) {
     if (last_actions.toggle_record) toggle_record();
     pv.recording = recording;
   };
+  // The solver's frames are drawn --fps times a second at most (the newest wins; live frames may
+  // drop): each costs the solver CPU time on a machine it shares. Input and a new viewer are
+  // answered at once.
+  using clock = std::chrono::steady_clock;
+  const auto frame_interval = std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(1.0 / args.fps));
+  auto last_drawn = clock::now() - frame_interval;
+  bool frame_due = false;
   while (!serve_stop()) {
     bool dirty = false;
     run::Frame f;
-    while (session.try_next(f, &ended)) latest = std::move(f), have = dirty = true;
+    while (session.try_next(f, &ended)) latest = std::move(f), have = frame_due = true;
     // A viewer came or went: the newcomer needs the present picture.
     if (const int c = server->clients(); c != viewers) viewers = c, dirty = true;
     if (ended && !have) break;
-    const std::vector<InputEvent> events = server->take_events(dirty ? 0 : 20);
+    const auto since = clock::now() - last_drawn;
+    if (frame_due && (since >= frame_interval || ended)) dirty = true;
+    const int wait_ms =
+        dirty ? 0
+        : frame_due ? static_cast<int>(std::clamp<long>(std::chrono::duration_cast<std::chrono::milliseconds>(frame_interval - since).count(), 0, 20))
+                    : 20;
+    const std::vector<InputEvent> events = server->take_events(wait_ms);
     if (!have) continue;
     // A recording's view and camera changes, at the first frame at or after their t*.
     while (next_view < timeline.size() && timeline[next_view].t <= latest.t_star + 1e-9) {
@@ -319,6 +336,7 @@ int serve(const ServeArgs& args) {
       }
     }
     if (!dirty) continue;
+    last_drawn = clock::now(), frame_due = false;
     // Nobody watching: no pixels (the status still follows the solver, below).
     const bool watched = server->clients() > 0;
     const auto r0 = std::chrono::steady_clock::now();
@@ -413,6 +431,8 @@ int cmd_serve(int argc, char** argv) {
       a.out = value();
     } else if (arg == "--threads") {
       a.threads = integer(value(), 0, 1024);
+    } else if (arg == "--fps") {
+      a.fps = integer(value(), 1, 60);
     } else if (arg == "--size") {
       const std::string v = value();
       const std::size_t x = v.find('x');

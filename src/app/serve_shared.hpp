@@ -28,6 +28,7 @@ namespace rbcx::app {
 struct ServeArgs {
   std::string path, host = "127.0.0.1", out;
   int port = 8080, threads = 0, width = 1280, height = 720;
+  int fps = 30;  // live frames per second at most (rbcx serve --fps)
   std::vector<std::string> overrides;
 };
 

@@ -1,5 +1,7 @@
 #include "run/runner.hpp"
 
+#include <exception>
+
 #include <algorithm>
 #include <cmath>
 
@@ -107,8 +109,18 @@ Outcome Runner::run_until(long stop_steps, const std::atomic<int>* stop) {
   return {at_end ? End::done : End::until, ""};
 }
 
+// Every observer ends, even when one before it throws (a results file that cannot be renamed
+// must not cost the checkpoint); the first failure is passed on after all of them ran.
 void Runner::end(const Outcome& o) {
-  for (Observer* obs : observers_) obs->end(*this, o);
+  std::exception_ptr first;
+  for (Observer* obs : observers_) {
+    try {
+      obs->end(*this, o);
+    } catch (...) {
+      if (!first) first = std::current_exception();
+    }
+  }
+  if (first) std::rethrow_exception(first);
 }
 
 void Runner::retune(const scene::Scene& sc) {

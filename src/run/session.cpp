@@ -288,7 +288,18 @@ void Session::loop() {
     f.last = true;
     frames_.publish(std::move(f));
   }
-  if (runner_) runner_->end(outcome);
+  // Finishing the files can fail too (a full disk, the folder taken away): the solver thread
+  // says so in a last frame instead of taking the process down.
+  if (runner_) {
+    try {
+      runner_->end(outcome);
+    } catch (const std::exception& e) {
+      Frame f;
+      f.error = std::string("the run's files could not be finished: ") + e.what();
+      f.last = true;
+      frames_.publish(std::move(f));
+    }
+  }
   frames_.close();
 }
 

@@ -33,6 +33,23 @@ TEST(Cli, UnknownCommandAndOptionAreUsageErrors) {
   EXPECT_THAT(r.out, HasSubstr("unknown option '--fast'"));
 }
 
+// Frame-rate and sample-count flags name their range; nothing starts with a value outside it.
+TEST(Cli, ServeFpsAndBenchRenderMsaaRefuseValuesOutsideTheirRange) {
+  for (const char* v : {"0", "61", "twenty"}) {
+    const Result r = rbcx(std::string("serve --fps ") + v);
+    EXPECT_EQ(r.code, 2) << v;
+    EXPECT_THAT(r.out, HasSubstr("--fps needs a whole number from 1 to 60")) << v;
+  }
+  for (const char* v : {"0", "17", "4x"}) {
+    const Result r = rbcx(std::string("bench render --msaa ") + v);
+    EXPECT_EQ(r.code, 2) << v;
+    EXPECT_THAT(r.out, HasSubstr("--msaa takes a whole number of samples per pixel, 1 to 16")) << v;
+  }
+  const Result ok = rbcx("bench render --sizes 64x48 --seconds 0.05 --msaa 1 --json");
+  EXPECT_EQ(ok.code, 0) << ok.out;
+  EXPECT_THAT(ok.out, HasSubstr("\"msaa\": 1"));
+}
+
 TEST(Cli, CheckPrintsLatticeParametersAndWarnsWithTheKeyToChange) {
   Result r = rbcx("check " + scenes + "validation_G0.2.toml");
   EXPECT_EQ(r.code, 0);

@@ -5,7 +5,12 @@
 //                  (median and all samples), the solver running;
 //   bytes_per_frame, render_ms (server side);
 //   steps_per_second with and without a viewer, measured alternately in the same run, and their
-//                  ratio (what a viewer costs the solver).
+//                  ratio (what a viewer costs the solver);
+//   remote_viewer  the same with a viewer whose decoding and drawing happen elsewhere: a socket
+//                  in a blank page takes every frame and draws none, so this machine pays only
+//                  for rendering, encoding and sending (a browser on a laptop over an SSH tunnel,
+//                  the intended use); its frames per second and steps per second, alternated
+//                  with the same no-viewer rate.
 // usage: node bench_serve.mjs RBCX SCENE SECONDS [serve options...]
 import { chromium } from "playwright-core";
 import { spawn } from "node:child_process";
@@ -90,6 +95,32 @@ for (let round = 0; round < 2; ++round) {
   without.push(await rate());
   page = await open();
 }
+await page.close();
+
+// A remote viewer: frames taken off the socket and counted, not decoded or drawn.
+const openRemote = async () => {
+  const p = await browser.newPage();
+  await p.goto(`${base}status?token=${token}`);
+  await p.evaluate((tok) => new Promise((resolve) => {
+    window.got = 0;
+    const ws = new WebSocket(`ws://${location.host}/ws?token=${encodeURIComponent(tok)}`);
+    ws.binaryType = "arraybuffer";
+    ws.onmessage = () => { window.got++; };
+    ws.onopen = () => resolve();
+  }), token);
+  await sleep(1000);
+  return p;
+};
+const remote = [], remoteWithout = [], remoteFps = [];
+for (let round = 0; round < 2; ++round) {
+  const p = await openRemote();
+  const g0 = await p.evaluate(() => window.got), t = Date.now();
+  remote.push(await rate());
+  remoteFps.push((await p.evaluate(() => window.got) - g0) / ((Date.now() - t) / 1000));
+  await p.close();
+  await sleep(500);
+  remoteWithout.push(await rate());
+}
 await browser.close();
 srv.kill("SIGTERM");
 const median = (v) => { const x = [...v].sort((a, b) => a - b); return x.length ? x[Math.floor(x.length / 2)] : null; };
@@ -100,5 +131,7 @@ console.log(JSON.stringify({
   latency_ms: { median: median(lat), samples: lat },
   steps_per_second: { with_viewer: withViewer, without_viewer: without,
                       ratio: mean(withViewer) / mean(without) },
+  remote_viewer: { fps: remoteFps, steps_per_second: remote, without_viewer: remoteWithout,
+                   ratio: mean(remote) / mean(remoteWithout) },
   solver_steps_during_fps: s1.steps - s0.steps,
 }));

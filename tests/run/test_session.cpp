@@ -316,3 +316,28 @@ TEST(Session, ALiveBlowUpPausesWithTheReasonAndResetGoesOn) {
   EXPECT_GT(before.back().t_star, 0.0f);
   s.stop();
 }
+
+// An observer whose end throws (its file cannot be finished) takes neither the process nor the
+// other observers' ends with it: the session's last frame carries the reason.
+TEST(Session, AFailureToFinishAFileEndsTheSessionWithItsReason) {
+  const fixtures::ScratchDir scratch("rbcx_session_end_fails");
+  const std::string scene = fixtures::write_tiny_scene(scratch.path());
+  run::SessionOptions o;
+  o.frame_every = 0.1;
+  o.t_end = 0.1;
+  struct Fails : run::Observer {
+    void end(const run::Runner&, const run::Outcome&) override { throw std::runtime_error("disk full"); }
+  } fails;
+  struct Ends : run::Observer {
+    int n = 0;
+    void end(const run::Runner&, const run::Outcome&) override { ++n; }
+  } ends;
+  o.observers = {&fails, &ends};
+  run::Session s(scene, {}, o);
+  s.start();
+  run::Frame f;
+  std::string error;
+  while (s.next(f)) error = f.error.empty() ? error : f.error;
+  EXPECT_THAT(error, ::testing::HasSubstr("disk full"));
+  EXPECT_EQ(ends.n, 1);
+}
