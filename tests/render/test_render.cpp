@@ -56,6 +56,15 @@ std::vector<char> cpu_cover(const view::Snapshot& s, const view::Camera& cam, in
   }
   return cover;
 }
+// A 480 x 360 view of the membrane alone: no flow, no caption.
+view::ViewOptions bare_view() {
+  view::ViewOptions o;
+  o.width = 480;
+  o.height = 360;
+  o.flow = view::Flow::off;
+  o.caption = false;
+  return o;
+}
 render::Renderer& renderer() {
   static render::Renderer r;
   return r;
@@ -81,11 +90,7 @@ TEST(Shaders, EveryShaderCompilesAndLinks) {
 
 TEST(Render3d, SilhouetteCoversTheCpuProjection) {
   const view::Snapshot s = sphere(3, 1.0);
-  view::ViewOptions o;
-  o.width = 480;
-  o.height = 360;
-  o.flow = view::Flow::off;
-  o.caption = false;
+  view::ViewOptions o = bare_view();
   view::Frame f = view::view_3d(s, o);
   f.panels[0].scene.lines.clear();  // only the membrane (and the marker on it)
   const render::Image img = renderer().render(f);
@@ -114,11 +119,7 @@ TEST(Render3d, SilhouetteCoversTheCpuProjection) {
 
 TEST(Render3d, MarkerShowsWhereItProjects) {
   view::Snapshot s = sphere(3, 1.0);
-  view::ViewOptions o;
-  o.width = 480;
-  o.height = 360;
-  o.flow = view::Flow::off;
-  o.caption = false;
+  view::ViewOptions o = bare_view();
   o.orbit.azimuth_deg = 90;  // looking from +x straight at the marker at (1, 0, 0)
   o.orbit.elevation_deg = 0;
   const view::Frame f = view::view_3d(s, o);
@@ -203,16 +204,12 @@ TEST(Render, RefusesSizesTheGlCannotHold) {
 }
 
 // Live frames (`rbcx serve`) are single-sampled: drawn and read back from one framebuffer with
-// no resolve pass, into an image whose storage a loop keeps. The same membrane covers the same
-// pixels as the multisampled frame (within its anti-aliased ring), the depth test still hides
-// the far side, and a second frame lands in the same buffer with the same pixels render() gives.
+// no resolve pass, into an image whose storage a loop keeps. The membrane covers the pixels its
+// CPU projection covers (no anti-aliased ring), the depth test still hides the far side, and a
+// second frame lands in the same buffer with the same pixels render() gives.
 TEST(Render3d, SingleSampledFramesDrawDirectlyIntoAKeptImage) {
   const view::Snapshot s = sphere(3, 1.0);
-  view::ViewOptions o;
-  o.width = 480;
-  o.height = 360;
-  o.flow = view::Flow::off;
-  o.caption = false;
+  view::ViewOptions o = bare_view();
   o.orbit.azimuth_deg = 90;  // the marker at (1, 0, 0) faces the camera
   o.orbit.elevation_deg = 0;
   view::Frame f = view::view_3d(s, o);
