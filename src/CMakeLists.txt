@@ -161,6 +161,7 @@ add_library(rbcx_ui STATIC
   ui/recording_writer.cpp
   ui/results_panel.cpp
   ui/panel_window.cpp
+  ui/kept_panel.cpp
   ui/panel.cpp)
 target_include_directories(rbcx_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rbcx_ui PUBLIC rbcx_run rbcx_render Threads::Threads PRIVATE tomlplusplus::tomlplusplus)

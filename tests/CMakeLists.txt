@@ -128,7 +128,8 @@ rbcx_test(test_run_threads threads
 set(RBCX_TEST_LIBS rbcx_ui)
 rbcx_test(test_ui_fast fast
   ui/test_recording.cpp
-  ui/test_recording_writer.cpp)
+  ui/test_recording_writer.cpp
+  ui/test_kept_panel.cpp)
 target_compile_definitions(test_ui_fast PRIVATE RBCX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 set(RBCX_TEST_LIBS rbcx_sweepplan)

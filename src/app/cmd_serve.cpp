@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <tuple>
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,7 +29,9 @@
 #include "serve/imgui_input.hpp"
 #include "serve/server.hpp"
 #include "serve/status.hpp"
+#include "ui/kept_panel.hpp"
 #include "ui/panel.hpp"
+#include "ui/panel_window.hpp"
 #include "ui/recording.hpp"
 #include "ui/recording_writer.hpp"
 #include "view/views.hpp"
@@ -127,8 +130,7 @@ int serve(const ServeArgs& args) {
   std::vector<ui::Change> timeline;  // a recording's: cell changes to the solver, views here
   if (args.path.empty()) {
     // The default: the seed's validation case, at level 3 so that it moves at a live pace.
-    scene_path = (fs::path(RBCX_SOURCE_DIR) / "assets" / "scenes" / "validation_G0.2.toml").string();
-    overrides.push_back("cell.mesh_level=3");
+    scene_path = default_live_scene(overrides);
   } else if (is_recording(args.path)) {
     const ui::Recording rec = ui::load_recording(args.path);
     if (rec.variants.size() > 1) throw std::runtime_error(args.path + ": a live session shows one cell; this recording has " +
@@ -186,7 +188,9 @@ int serve(const ServeArgs& args) {
 
   catch_stop_signals();
   session.start();
-  yield_to_solver();
+  // The render thread keeps its normal priority: since the solver's OpenMP team is the process's
+  // only one (run/session.cpp) its idle threads spin at barriers, and the nice 10 that `rbcx
+  // play` gives its writer held live frames to 16 a second here, against 28 at the default.
   // Live frames: no multisampling (a quarter of the fill work; recordings keep it).
   render::RendererOptions ro;
   ro.msaa = 1;
@@ -208,11 +212,19 @@ int serve(const ServeArgs& args) {
   std::size_t next_view = 0;
   // This frame and the last one sent, kept between frames (their storage is reused).
   render::Image img, previous;
+  // The panel's widgets are drawn when what they show changed, else at most 5 times a second
+  // (ui/kept_panel.hpp): what they showed when last drawn.
+  ui::KeptPanel kept_panel(0.2);
+  auto panel_shows = [&] {
+    return std::make_tuple(latest.scene.get(), latest.paused, latest.speed, latest.notice, latest.error, pv.view, pv.colour,
+                           pv.message, pv.recording);
+  };
+  decltype(panel_shows()) panel_shown{};
   long rendered = 0;
   int viewers = 0;
   view::NodeScalar scale_of = view::NodeScalar::none;
   double scale_lo = NAN, scale_hi = NAN, scale_t = 0;
-  const float panel_width = std::max(260.0f, pv.width_fraction * args.width) + 16;
+  const float panel_width = ui::panel_column_width(pv.width_fraction, args.width);
 
   // Recording: every change the solver applied since t* = 0 (or the last reset) is kept, since a
   // replay must start from t* = 0; view and camera changes are kept from the Record press on.
@@ -290,7 +302,7 @@ int serve(const ServeArgs& args) {
     run::Frame f;
     while (session.try_next(f, &ended)) latest = std::move(f), have = frame_due = true;
     // A viewer came or went: the newcomer needs the present picture.
-    if (const int c = server->clients(); c != viewers) viewers = c, dirty = true;
+    if (const int c = server->clients(); c != viewers) viewers = c, dirty = true, kept_panel.forget();
     if (ended && !have) break;
     const auto since = clock::now() - last_drawn;
     if (frame_due && (since >= frame_interval || ended)) dirty = true;
@@ -359,7 +371,15 @@ int serve(const ServeArgs& args) {
       frame.width = args.width;
       frame.height = args.height;
       const auto r1 = std::chrono::steady_clock::now();
-      renderer.render_into(frame, img, widgets);
+      const bool panel_changed = !events.empty() || last_actions.popup_open || panel_shows() != panel_shown;
+      if (kept_panel.due(panel_changed, args.width, args.height, r1)) {
+        renderer.render_into(frame, img, widgets);
+        kept_panel.keep(img, last_actions.window, r1);
+        panel_shown = panel_shows();
+      } else {
+        renderer.render_into(frame, img);
+        kept_panel.paste(img);
+      }
       ++rendered;
       if (debug && rendered % 30 == 0)
         std::fprintf(stderr, "serve: draw lists %.1f ms, render %.1f ms\n",

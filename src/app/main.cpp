@@ -1,8 +1,11 @@
 // rbcx: a red blood cell in simple shear flow. This file only dispatches subcommands.
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <string>
+
+#include <unistd.h>
 
 #include "app/commands.hpp"
 
@@ -42,9 +45,27 @@ void print_help() {
   for (const Command& c : commands) std::printf("  %-8s %s\n", c.name, c.summary);
 }
 
+// `rbcx serve` solves beside its renderer and, often, the browser, on the same cores: there its
+// OpenMP threads wait at a barrier asleep, not spinning (OMP_WAIT_POLICY=passive), so that a frame
+// does not wait for a core a spinning thread holds. libgomp reads the policy when it loads, so
+// serve sets it and starts itself again, once, unless the user chose a policy. Measured with
+// `rbcx bench serve` (2 cores, level 3): spinning threads cut the solver's rate with chromium beside
+// it to 0.23-0.26 of its rate alone, sleeping ones to 0.42; alone, sleeping costs the step 4%.
+void wait_passively_if_serving(int argc, char** argv) {
+  if (argc < 2 || std::strcmp(argv[1], "serve") != 0 || std::getenv("OMP_WAIT_POLICY")) return;
+  char self[4096];
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);  // the binary's own name, as ps shows it
+  if (n <= 0) return;
+  self[n] = '\0';
+  setenv("OMP_WAIT_POLICY", "passive", 1);
+  execv(self, argv);  // only returns if it failed: then serve runs as it is
+  unsetenv("OMP_WAIT_POLICY");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  wait_passively_if_serving(argc, argv);
   if (argc < 2) return rbcx::app::cmd_default();
   if (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "help")) {
     print_help();

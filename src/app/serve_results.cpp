@@ -16,6 +16,7 @@
 #include "render/png.hpp"
 #include "serve/imgui_input.hpp"
 #include "serve/status.hpp"
+#include "ui/panel_window.hpp"
 #include "ui/results_panel.hpp"
 #include "view/views.hpp"
 
@@ -64,7 +65,7 @@ int serve_results(const ServeArgs& args) {
   look.width = args.width, look.height = args.height;
   Pointer pointer;
   ui::ResultsPanelActions actions;
-  const float panel_width = std::max(260.0f, pv.width_fraction * args.width) + 16;
+  const float panel_width = ui::panel_column_width(pv.width_fraction, args.width);
   view::Snapshot shown = load_snapshot(reader, 0);
   int loaded = 0;
   long rendered = 0;

@@ -13,6 +13,11 @@
 
 namespace rbcx::app {
 
+std::string default_live_scene(std::vector<std::string>& overrides) {
+  overrides.push_back("cell.mesh_level=3");
+  return (std::filesystem::path(RBCX_SOURCE_DIR) / "assets" / "scenes" / "validation_G0.2.toml").string();
+}
+
 namespace {
 std::atomic<int> stop_signal{0};
 extern "C" void on_stop_signal(int sig) { stop_signal = sig; }

@@ -32,6 +32,10 @@ struct ServeArgs {
   std::vector<std::string> overrides;
 };
 
+// What `rbcx serve` runs when given no scene: the seed's validation case at level 3, so that it
+// moves at a live pace. Returns the scene's path and appends its overrides.
+std::string default_live_scene(std::vector<std::string>& overrides);
+
 // `rbcx serve results.h5`: the viewer of a saved run (serve_results.cpp).
 int serve_results(const ServeArgs& a);
 

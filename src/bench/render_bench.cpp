@@ -2,9 +2,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 
 #include "membrane/shapes.hpp"
+#include "render/jpeg.hpp"
 #include "render/png.hpp"
 #include "render/renderer.hpp"
 #include "view/views.hpp"
@@ -14,6 +16,12 @@ namespace rbcx::perf {
 namespace {
 using clock = std::chrono::steady_clock;
 double ms_since(clock::time_point t0) { return std::chrono::duration<double, std::milli>(clock::now() - t0).count(); }
+// CPU time of the whole process (every thread) in ms.
+double process_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
 }  // namespace
 
 // A level-4 biconcave cell at 30 degrees in a shear flow with a vortex where the cell is
@@ -43,37 +51,54 @@ view::Snapshot bench_snapshot() {
   return s;
 }
 
-RenderBenchResult bench_render(int width, int height, double seconds, int msaa) {
+RenderBenchResult bench_render(int width, int height, double seconds, int msaa, const BenchScene* scene) {
   RenderBenchResult r;
   r.width = width;
   r.height = height;
   r.msaa = msaa;
-  const view::Snapshot s = bench_snapshot();
-  r.nodes = static_cast<int>(s.positions.cols());
+  r.live = scene != nullptr;
+  const view::Snapshot s = scene ? view::Snapshot{} : bench_snapshot();
+  r.nodes = scene ? scene->nodes : static_cast<int>(s.positions.cols());
   view::ViewOptions o;
   o.width = width;
   o.height = height;
+  auto make = [&] { return scene ? scene->frame(width, height) : view::view_3d(s, o); };
+  const std::function<void()> widgets = scene ? scene->widgets : std::function<void()>{};
   render::Renderer renderer(render::RendererOptions{msaa});
   view::Frame empty;
   empty.width = width;
   empty.height = height;
-  renderer.render(view::view_3d(s, o));  // warm-up: JIT-compiled shaders, buffers
+  renderer.render(make(), widgets);  // warm-up: JIT-compiled shaders, buffers
   renderer.render(empty);
 
   render::Image img;
   double view_total = 0, draw_total = 0;
+  const double cpu0 = process_cpu_ms();
   const auto start = clock::now();
   do {
     auto t0 = clock::now();
-    const view::Frame f = view::view_3d(s, o);
+    const view::Frame f = make();
     view_total += ms_since(t0);
     t0 = clock::now();
-    renderer.render_into(f, img);  // as a live loop draws: its image kept
+    renderer.render_into(f, img, widgets);  // as a live loop draws: its image kept
     draw_total += ms_since(t0);
     ++r.frames;
   } while (ms_since(start) < 1e3 * seconds);
+  r.cpu_ms = (process_cpu_ms() - cpu0) / r.frames;
   r.view_ms = view_total / r.frames;
   r.draw_ms = draw_total / r.frames;
+  if (widgets) {
+    int n = 0;
+    const double c0 = process_cpu_ms();
+    const auto t0 = clock::now();
+    do {
+      renderer.render_into(make(), img);
+      ++n;
+    } while (ms_since(t0) < 500.0 * seconds);
+    r.kept_draw_ms = ms_since(t0) / n;
+    r.kept_cpu_ms = (process_cpu_ms() - c0) / n;
+    renderer.render_into(make(), img, widgets);  // the last frame (encoded below) is a whole one
+  }
   int n_empty = 0;
   const auto t_empty = clock::now();
   render::Image blank;
@@ -95,6 +120,16 @@ RenderBenchResult bench_render(int width, int height, double seconds, int msaa) 
     (level == render::png_fast ? r.png_fast_ms : r.png_default_ms) = ms_since(t0) / n;
   }
   std::filesystem::remove(tmp);
+  {
+    render::JpegEncoder jpeg;
+    int n = 0;
+    const auto t0 = clock::now();
+    do {
+      jpeg.encode(img);
+      ++n;
+    } while (ms_since(t0) < 250.0 * seconds);
+    r.jpeg_ms = ms_since(t0) / n;
+  }
   r.fps = 1e3 / (r.view_ms + r.draw_ms);
   r.goal_ratio = r.fps / 10.0;
   r.empty_ratio = (r.view_ms + r.draw_ms) / r.empty_ms;

@@ -148,13 +148,13 @@ void Renderer::resize(int w, int h) {
   height_ = h;
 }
 
-void Renderer::draw_scene(const view::Panel& p, int frame_h) {
+void Renderer::draw_scene(const view::Panel& p, int frame_h, bool clear_depth) {
   const int x = static_cast<int>(p.min.x()), w = static_cast<int>(p.max.x()) - x;
   const int y = frame_h - static_cast<int>(p.max.y()), h = static_cast<int>(p.max.y()) - static_cast<int>(p.min.y());
   glViewport(x, y, w, h);
   glEnable(GL_SCISSOR_TEST);
   glScissor(x, y, w, h);
-  glClear(GL_DEPTH_BUFFER_BIT);
+  if (clear_depth) glClear(GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   glEnable(GL_BLEND);
@@ -344,8 +344,20 @@ void Renderer::render_into(const view::Frame& f, Image& img, const std::function
   glViewport(0, 0, f.width, f.height);
   glClearColor(f.background.r, f.background.g, f.background.b, f.background.a);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  for (const view::Panel& p : f.panels)
-    if (p.has_scene) draw_scene(p, f.height);
+  // The frame's clear leaves depth at the far plane everywhere, so a scene panel clears its depth
+  // again only where it overlaps one drawn before it (no layout does today: montages are grids).
+  // A scissored clear is a full quad in llvmpipe: 1.8 ms of CPU in a 1280x720 live frame of 12.
+  for (std::size_t k = 0; k < f.panels.size(); ++k) {
+    const view::Panel& p = f.panels[k];
+    if (!p.has_scene) continue;
+    bool overlaps = false;
+    for (std::size_t j = 0; j < k; ++j) {
+      const view::Panel& q = f.panels[j];
+      overlaps = overlaps || (q.has_scene && p.min.x() < q.max.x() && q.min.x() < p.max.x() && p.min.y() < q.max.y() &&
+                              q.min.y() < p.max.y());
+    }
+    draw_scene(p, f.height, overlaps);
+  }
   draw_overlay(f, widgets);
   // Resolve the samples (when there are several), read back, and flip to top-down rows (the one flip).
   if (opt_.msaa > 1) {

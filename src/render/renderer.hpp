@@ -44,7 +44,7 @@ class Renderer {
  private:
   struct Gl;
   void resize(int w, int h);
-  void draw_scene(const view::Panel& p, int frame_h);
+  void draw_scene(const view::Panel& p, int frame_h, bool clear_depth);
   void draw_overlay(const view::Frame& f, const std::function<void()>& widgets);
   RendererOptions opt_;
   std::unique_ptr<GlContext> ctx_;

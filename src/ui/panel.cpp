@@ -205,6 +205,7 @@ PanelActions draw_panel(const run::Frame& f, const PanelView& v, int W, int H, P
               f.t_end);
   if (!v.message.empty()) ImGui::TextWrapped("%s", v.message.c_str());
   notice_text(f.notice);
+  a.popup_open = ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
   end_panel_window();
   return a;
 }

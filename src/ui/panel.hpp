@@ -40,6 +40,7 @@ struct PanelActions {
   // the status endpoint, so scripts and tests find a widget without knowing the layout.
   std::array<float, 4> window{};
   std::vector<std::pair<std::string, std::array<float, 4>>> widgets;
+  bool popup_open = false;  // a combo's list is open (it reaches outside the window)
 };
 
 // Values a widget holds while it is being dragged or typed into: the solver has not applied

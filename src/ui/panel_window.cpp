@@ -19,6 +19,8 @@ std::array<float, 4> begin_panel_window(const char* title, float width_fraction,
   return {W - w - 8, 8.0f, W - 8.0f, H - 8.0f};
 }
 
+float panel_column_width(float width_fraction, int W) { return std::max(260.0f, width_fraction * W) + 16; }
+
 void end_panel_window() {
   ImGui::PopItemWidth();
   ImGui::End();

@@ -14,6 +14,9 @@ using WidgetRects = std::vector<std::pair<std::string, std::array<float, 4>>>;
 // least 260 px); returns its rectangle (x0, y0, x1, y1). Close with end_panel_window().
 std::array<float, 4> begin_panel_window(const char* title, float width_fraction, int W, int H);
 void end_panel_window();
+// The width that window takes at the frame's right, its margins included: a view beside the panel
+// gets the rest of the frame.
+float panel_column_width(float width_fraction, int W);
 // Records where the last widget went under `label`: for a slider or combo its frame (where a
 // click lands on the value), without the label beside it.
 void place(WidgetRects& rects, std::string label, bool frame_only = false);

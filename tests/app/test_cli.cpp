@@ -50,6 +50,23 @@ TEST(Cli, ServeFpsAndBenchRenderMsaaRefuseValuesOutsideTheirRange) {
   EXPECT_THAT(ok.out, HasSubstr("\"msaa\": 1"));
 }
 
+// `bench render --live` draws what `rbcx serve` draws: its default level-3 cell with the live
+// panel, single-sampled, and reports the CPU time per frame with the panel drawn and kept.
+TEST(Cli, BenchRenderLiveDrawsTheServedFrame) {
+  const Result r = rbcx("bench render --live --sizes 320x180 --seconds 0.05 --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("\"live\": true"));
+  EXPECT_THAT(r.out, HasSubstr("\"msaa\": 1"));
+  EXPECT_THAT(r.out, HasSubstr("\"nodes\": 642"));
+  EXPECT_THAT(r.out, HasSubstr("\"kept_panel_cpu_ms\": "));
+  EXPECT_THAT(r.out, HasSubstr("\"jpeg_ms\": "));
+  const Result plain = rbcx("bench render --sizes 64x48 --seconds 0.05 --json");
+  ASSERT_EQ(plain.code, 0) << plain.out;
+  EXPECT_THAT(plain.out, HasSubstr("\"live\": false"));
+  EXPECT_THAT(plain.out, HasSubstr("\"msaa\": 4"));
+  EXPECT_THAT(plain.out, HasSubstr("\"kept_panel_cpu_ms\": 0.000"));
+}
+
 TEST(Cli, CheckPrintsLatticeParametersAndWarnsWithTheKeyToChange) {
   Result r = rbcx("check " + scenes + "validation_G0.2.toml");
   EXPECT_EQ(r.code, 0);
