@@ -188,9 +188,11 @@ int serve(const ServeArgs& args) {
 
   catch_stop_signals();
   session.start();
-  // The render thread keeps its normal priority: since the solver's OpenMP team is the process's
-  // only one (run/session.cpp) its idle threads spin at barriers, and the nice 10 that `rbcx
-  // play` gives its writer held live frames to 16 a second here, against 28 at the default.
+  // The render thread (and the llvmpipe threads it starts) at nice 10, as `rbcx play`'s writer:
+  // with the solver's threads asleep at barriers (main.cpp), frames still come 27-28 a second,
+  // and the solver keeps more of its rate (bench serve, two rounds: 0.53-0.55 of it with chromium
+  // beside it against 0.44-0.48 at nice 0; with a remote viewer 0.68-0.69 against 0.62-0.64).
+  yield_to_solver();
   // Live frames: no multisampling (a quarter of the fill work; recordings keep it).
   render::RendererOptions ro;
   ro.msaa = 1;
