@@ -218,6 +218,7 @@ add_executable(rbcx
   app/cmd_render.cpp
   app/results_view.cpp
   app/run_output.cpp
+  app/folder_lock.cpp
   app/cmd_play.cpp
   app/cmd_study.cpp
   app/study_rows.cpp

@@ -9,10 +9,12 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/folder_lock.hpp"
 #include "app/results_view.hpp"
 #include "app/run_output.hpp"
 #include "render/movie.hpp"
@@ -116,6 +118,7 @@ int play(const std::string& path, std::string out, const std::string& preset) {
       if (c.t > 0 && c.flow && view::parse_flow(*c.flow) != view::Flow::off) frame_slices = true;
   }
 
+  std::optional<FolderLock> writer;  // outlives the sessions and their outputs
   std::vector<std::unique_ptr<run::Session>> sessions;
   std::vector<std::unique_ptr<ResultsObserver>> outputs;
   for (int k = 0; k < n; ++k) {
@@ -142,8 +145,8 @@ int play(const std::string& path, std::string out, const std::string& preset) {
     }
     sessions.push_back(std::make_unique<run::Session>(rec.scene_path, ov, so));
   }
-  // Every scene parsed: only now is anything written.
-  fs::create_directories(out);
+  // Every scene parsed: only now is anything written, by this process alone.
+  writer.emplace(out, "play");
   // The same warnings as `rbcx check` gives for each cell's scene.
   for (int k = 0; k < n; ++k)
     for (const std::string& w : scene::warnings(sessions[static_cast<std::size_t>(k)]->initial_scene()))

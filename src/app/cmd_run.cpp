@@ -14,6 +14,7 @@
 #include <string>
 
 #include "app/commands.hpp"
+#include "app/folder_lock.hpp"
 #include "app/run_output.hpp"
 #include "app/results_view.hpp"
 #include "io/checkpoint.hpp"
@@ -138,6 +139,7 @@ int cmd_run(int argc, char** argv) {
   run::Runner runner(sc);
   const sim::LatticeUnits& u = runner.simulation().units();
   const std::string h5 = out + "/results.h5";
+  const FolderLock writer(out, resuming ? "run --resume" : "run");  // before anything there is opened for writing
   ResultsObserver results([&](int) { return h5; }, false);
   if (resuming) {
     sim::SavedState st;
@@ -154,7 +156,6 @@ int cmd_run(int argc, char** argv) {
       return 1;
     }
   }
-  std::filesystem::create_directories(out);
   Checkpointer checkpoints(out + "/checkpoint.h5", sc, resuming);
   ProgressLine progress(sc.t_end, runner.end_steps());
   runner.observe(results);

@@ -20,6 +20,7 @@
 #include <toml++/toml.h>
 
 #include "app/commands.hpp"
+#include "app/folder_lock.hpp"
 #include "app/run_output.hpp"
 #include "app/serve_shared.hpp"
 #include "render/jpeg.hpp"
@@ -154,6 +155,7 @@ int serve(const ServeArgs& args) {
   so.start_paused = true;
   so.open_ended = true;
   so.timeline = ui::cell_commands(timeline);
+  std::optional<FolderLock> writer;  // outlives the session and its outputs
   ResultsObserver results(
       [out](int cell) { return out + "/results" + (cell > 0 ? "_restart" + std::to_string(cell) : "") + ".h5"; }, false);
   so.observers.push_back(&results);
@@ -164,7 +166,7 @@ int serve(const ServeArgs& args) {
   so.observers.push_back(&checkpoints);
   run::Session session(scene_path, overrides, so);  // parses and checks the scene (throws)
   for (const std::string& w : scene::warnings(session.initial_scene())) std::fprintf(stderr, "warning: %s\n", w.c_str());
-  fs::create_directories(out);
+  writer.emplace(out, "serve");
 
   // Shared between this thread (writes) and the server's /status (reads).
   std::mutex status_mutex;

@@ -30,7 +30,8 @@ ImU32 packed(const view::Rgba& c) {
 struct Renderer::Gl {
   GLuint mesh = 0, line = 0, ui = 0;
   GLuint vao = 0, vbo = 0, ebo = 0;
-  GLuint msaa_fbo = 0, msaa_colour = 0, msaa_depth = 0;
+  // Drawn into: multisampled with msaa > 1 (then resolved into resolve_fbo), else read directly.
+  GLuint draw_fbo = 0, draw_colour = 0, draw_depth = 0;
   GLuint resolve_fbo = 0, resolve_colour = 0;
   GLuint font_texture = 0;
   std::vector<ImFont*> fonts;
@@ -87,10 +88,10 @@ Renderer::~Renderer() {
   ImGui::DestroyContext(imgui_);
   ctx_->make_current();
   glDeleteTextures(1, &gl_->font_texture);
-  glDeleteFramebuffers(1, &gl_->msaa_fbo);
+  glDeleteFramebuffers(1, &gl_->draw_fbo);
   glDeleteFramebuffers(1, &gl_->resolve_fbo);
-  glDeleteRenderbuffers(1, &gl_->msaa_colour);
-  glDeleteRenderbuffers(1, &gl_->msaa_depth);
+  glDeleteRenderbuffers(1, &gl_->draw_colour);
+  glDeleteRenderbuffers(1, &gl_->draw_depth);
   glDeleteRenderbuffers(1, &gl_->resolve_colour);
   glDeleteBuffers(1, &gl_->vbo);
   glDeleteBuffers(1, &gl_->ebo);
@@ -109,12 +110,12 @@ void Renderer::resize(int w, int h) {
   if (w <= 0 || h <= 0 || w > max_size_ || h > max_size_)
     throw std::invalid_argument("frame size " + std::to_string(w) + "x" + std::to_string(h) +
                                 " is outside what the GL supports (1 to " + std::to_string(max_size_) + " per edge)");
-  glDeleteFramebuffers(1, &gl_->msaa_fbo);
+  glDeleteFramebuffers(1, &gl_->draw_fbo);
   glDeleteFramebuffers(1, &gl_->resolve_fbo);
-  glDeleteRenderbuffers(1, &gl_->msaa_colour);
-  glDeleteRenderbuffers(1, &gl_->msaa_depth);
+  glDeleteRenderbuffers(1, &gl_->draw_colour);
+  glDeleteRenderbuffers(1, &gl_->draw_depth);
   glDeleteRenderbuffers(1, &gl_->resolve_colour);
-  gl_->msaa_fbo = gl_->resolve_fbo = gl_->msaa_colour = gl_->msaa_depth = gl_->resolve_colour = 0;
+  gl_->draw_fbo = gl_->resolve_fbo = gl_->draw_colour = gl_->draw_depth = gl_->resolve_colour = 0;
   const bool multisampled = opt_.msaa > 1;
   auto storage = [&](GLenum format) {
     if (multisampled)
@@ -122,16 +123,16 @@ void Renderer::resize(int w, int h) {
     else
       glRenderbufferStorage(GL_RENDERBUFFER, format, w, h);
   };
-  glGenRenderbuffers(1, &gl_->msaa_colour);
-  glBindRenderbuffer(GL_RENDERBUFFER, gl_->msaa_colour);
+  glGenRenderbuffers(1, &gl_->draw_colour);
+  glBindRenderbuffer(GL_RENDERBUFFER, gl_->draw_colour);
   storage(GL_RGBA8);
-  glGenRenderbuffers(1, &gl_->msaa_depth);
-  glBindRenderbuffer(GL_RENDERBUFFER, gl_->msaa_depth);
+  glGenRenderbuffers(1, &gl_->draw_depth);
+  glBindRenderbuffer(GL_RENDERBUFFER, gl_->draw_depth);
   storage(GL_DEPTH_COMPONENT24);
-  glGenFramebuffers(1, &gl_->msaa_fbo);
-  glBindFramebuffer(GL_FRAMEBUFFER, gl_->msaa_fbo);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, gl_->msaa_colour);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, gl_->msaa_depth);
+  glGenFramebuffers(1, &gl_->draw_fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_->draw_fbo);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, gl_->draw_colour);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, gl_->draw_depth);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw std::invalid_argument("cannot make a " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer");
   if (multisampled) {
@@ -340,7 +341,7 @@ Image Renderer::render(const view::Frame& f, const std::function<void()>& widget
 void Renderer::render_into(const view::Frame& f, Image& img, const std::function<void()>& widgets) {
   ctx_->make_current();
   resize(f.width, f.height);
-  glBindFramebuffer(GL_FRAMEBUFFER, gl_->msaa_fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_->draw_fbo);
   glViewport(0, 0, f.width, f.height);
   glClearColor(f.background.r, f.background.g, f.background.b, f.background.a);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -361,12 +362,12 @@ void Renderer::render_into(const view::Frame& f, Image& img, const std::function
   draw_overlay(f, widgets);
   // Resolve the samples (when there are several), read back, and flip to top-down rows (the one flip).
   if (opt_.msaa > 1) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->msaa_fbo);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->draw_fbo);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->resolve_fbo);
     glBlitFramebuffer(0, 0, f.width, f.height, 0, 0, f.width, f.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->resolve_fbo);
   } else {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->msaa_fbo);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->draw_fbo);
   }
   img.width = f.width;
   img.height = f.height;

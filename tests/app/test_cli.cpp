@@ -4,10 +4,15 @@
 
 #include "shell.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <sstream>
 #include <string>
@@ -148,6 +153,39 @@ TEST(Cli, RunWritesResultsAndXdmf) {
   EXPECT_TRUE(fs::exists(dir / "results.h5"));
   EXPECT_TRUE(fs::exists(dir / "results.xdmf"));
   EXPECT_FALSE(fs::exists(dir / "results.h5.partial"));
+  fs::remove_all(dir);
+}
+
+// One writer per output folder: while another process holds the folder's lock (here this test),
+// `rbcx run` and `rbcx play` stop with a message naming the folder and the holder, and the
+// results already there are left as they were. Once it is released, the same run goes ahead.
+TEST(Cli, ASecondWriterOfOneFolderStopsBeforeWritingAnything) {
+  const fs::path dir = fs::temp_directory_path() / "rbcx_cli_locked";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "results.h5") << "another run's results";
+  const int fd = open((dir / ".rbcx-writer.lock").c_str(), O_RDWR | O_CREAT, 0644);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(flock(fd, LOCK_EX | LOCK_NB), 0);
+  const std::string holder = "pid 4242 (rbcx serve)\n";
+  ASSERT_EQ(write(fd, holder.data(), holder.size()), static_cast<ssize_t>(holder.size()));
+  const std::string run = "run " + scenes + "capsule_skalak_G0.01.toml --set cell.mesh_level=2 --set domain.resolution=4 "
+                          "--set run.t_end=0.05 --out " + dir.string();
+  Result r = rbcx(run);
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_THAT(r.out, HasSubstr(dir.string() + " is being written by pid 4242 (rbcx serve)"));
+  EXPECT_THAT(r.out, HasSubstr("another --out"));
+  r = rbcx("play " + std::string(RBCX_SOURCE_DIR) + "/recordings/default.toml --preset quick --out " + dir.string());
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("is being written by pid 4242"));
+  std::ifstream in(dir / "results.h5");
+  const std::string kept((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(kept, "another run's results");
+  EXPECT_FALSE(fs::exists(dir / "checkpoint.h5"));
+  EXPECT_FALSE(fs::exists(dir / "results.h5.partial"));
+  close(fd);  // released: the run goes ahead
+  r = rbcx(run);
+  EXPECT_EQ(r.code, 0) << r.out;
   fs::remove_all(dir);
 }
 
