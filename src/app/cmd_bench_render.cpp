@@ -54,13 +54,8 @@ struct LiveScene {
     pv.deterministic = false;
     scene.nodes = static_cast<int>(first.snapshot.positions.cols());
     scene.frame = [this](int w, int h) {
-      view::ViewOptions o;
-      o.width = w - static_cast<int>(ui::panel_column_width(pv.width_fraction, w));
-      o.height = h;
-      view::Frame f = view::view_3d(first.snapshot, o);
-      f.width = w;
-      f.height = h;
-      return f;
+      return ui::view_in_frame(first.snapshot, {}, pv.view, w - static_cast<int>(ui::panel_column_width(pv.width_fraction, w)),
+                               w, h);
     };
   }
   void widgets_for(int w, int h) {

@@ -359,7 +359,6 @@ int serve(const ServeArgs& args) {
     if (watched) {
       // The frame: the cell on the left, the panel on the right (as `rbcx play` lays it out).
       view::ViewOptions o = look;
-      o.width = args.width - static_cast<int>(panel_width);
       // A colour map keeps one scale over the run (since it was chosen, or the cell restarted),
       // so colours compare from frame to frame.
       if (look.colour != view::NodeScalar::none) {
@@ -370,16 +369,14 @@ int serve(const ServeArgs& args) {
         scale_t = latest.t_star;
         o.colour_lo = scale_lo, o.colour_hi = scale_hi, o.colour_scale = "over the run";
       }
-      view::Frame frame =
-          pv.view == "profile" ? view::view_profile(latest.snapshot, o) : view::view_3d(latest.snapshot, o);
-      frame.width = args.width;
-      frame.height = args.height;
+      const view::Frame frame = ui::view_in_frame(latest.snapshot, o, pv.view, args.width - static_cast<int>(panel_width),
+                                                  args.width, args.height);
       const auto r1 = std::chrono::steady_clock::now();
       const bool panel_changed = !events.empty() || last_actions.popup_open || panel_shows() != panel_shown;
       if (kept_panel.due(panel_changed, args.width, args.height, r1)) {
         renderer.render_into(frame, img, widgets);
         kept_panel.keep(img, last_actions.window, r1);
-        panel_shown = panel_shows();
+        panel_shown = panel_shows();  // after the widgets ran: what they drew
       } else {
         renderer.render_into(frame, img);
         kept_panel.paste(img);

@@ -92,11 +92,8 @@ int serve_results(const ServeArgs& args) {
   // The view as it is on screen, without the panel, at the frame's full size.
   auto view_of = [&](const view::Snapshot& s, int width) {
     view::ViewOptions o = look;
-    o.width = width;
     run_scale(o);
-    view::Frame f = pv.view == "profile" ? view::view_profile(s, o) : view::view_3d(s, o);
-    f.width = args.width, f.height = args.height;
-    return f;
+    return ui::view_in_frame(s, o, pv.view, width, args.width, args.height);
   };
   auto do_export = [&](bool movie) {
     fs::create_directories(out);

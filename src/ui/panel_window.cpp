@@ -21,6 +21,16 @@ std::array<float, 4> begin_panel_window(const char* title, float width_fraction,
 
 float panel_column_width(float width_fraction, int W) { return std::max(260.0f, width_fraction * W) + 16; }
 
+view::Frame view_in_frame(const view::Snapshot& s, view::ViewOptions o, const std::string& view, int view_width, int W,
+                          int H) {
+  o.width = view_width;
+  o.height = H;
+  view::Frame f = view == "profile" ? view::view_profile(s, o) : view::view_3d(s, o);
+  f.width = W;
+  f.height = H;
+  return f;
+}
+
 void end_panel_window() {
   ImGui::PopItemWidth();
   ImGui::End();

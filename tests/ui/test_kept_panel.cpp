@@ -40,12 +40,8 @@ TEST(KeptPanel, APastedPanelIsTheDrawnOnePixelForPixel) {
   pv.interactive = true;
   ui::PanelActions shown;
   const std::function<void()> widgets = [&] { shown = ui::draw_panel(live, pv, W, H); };
-  view::ViewOptions o;
-  o.width = W - static_cast<int>(ui::panel_column_width(pv.width_fraction, W));
-  o.height = H;
-  view::Frame frame = view::view_3d(live.snapshot, o);
-  frame.width = W;
-  frame.height = H;
+  view::Frame frame =
+      ui::view_in_frame(live.snapshot, {}, "3d", W - static_cast<int>(ui::panel_column_width(pv.width_fraction, W)), W, H);
 
   render::Renderer r(render::RendererOptions{1});
   render::Image drawn, bare;
