@@ -10,6 +10,7 @@
 #include "app/commands.hpp"
 #include "app/serve_shared.hpp"
 #include "bench/render_bench.hpp"
+#include "render/context.hpp"
 #include "run/session.hpp"
 #include "ui/panel.hpp"
 #include "ui/panel_window.hpp"
@@ -96,6 +97,7 @@ int bench_render_cmd(int argc, char** argv) {
   if (args.help()) return 0;
   if (msaa == 0) msaa = live ? 1 : 4;
   std::unique_ptr<LiveScene> ls;
+  if (live) render::draw_on_one_thread();  // as serve draws
   if (live) ls = std::make_unique<LiveScene>();
   std::vector<perf::RenderBenchResult> rs;
   for (const std::string& s : sizes) {

@@ -56,9 +56,12 @@ int scene_step(const scene::Scene& sc, double seconds, bool json) {
   if (json) {
     std::printf("[\n  {\"scene\": \"%s\", \"level\": %d, \"nodes\": %d, \"lattice\": %d, \"steps\": %ld, "
                 "\"threads\": %d, \"step_ms\": %.4f, \"membrane_ms\": %.4f, \"spread_ms\": %.4f, "
-                "\"interpolate_ms\": %.4f, \"move_ms\": %.4f, \"lattice_ms\": %.4f, \"stages\": %s}\n]\n",
+                "\"interpolate_ms\": %.4f, \"move_ms\": %.4f, \"lattice_ms\": %.4f, \"schedule\": \"%s\", "
+                "\"in_sequence_step_ms\": %.4f, \"overlapped_step_ms\": %.4f, \"pipelined_step_ms\": %.4f, "
+                "\"lattice_alone_ms\": %.4f, \"stages\": %s}\n]\n",
                 sc.source.c_str(), r.level, r.nodes, r.n, r.steps, omp_get_max_threads(), r.step_ms, r.membrane_ms,
-                r.spread_ms, r.interpolate_ms, r.move_ms, r.lattice_ms, stages_json(r).c_str());
+                r.spread_ms, r.interpolate_ms, r.move_ms, r.lattice_ms, r.schedule.c_str(), r.in_sequence_step_ms,
+                r.overlapped_step_ms, r.pipelined_step_ms, r.lattice_alone_ms, stages_json(r).c_str());
     return 0;
   }
   std::printf("%s: level %d (%d nodes), %d^3 lattice, %ld steps timed\n", sc.source.c_str(), r.level, r.nodes, r.n,

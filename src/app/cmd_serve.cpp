@@ -23,6 +23,7 @@
 #include "app/folder_lock.hpp"
 #include "app/run_output.hpp"
 #include "app/serve_shared.hpp"
+#include "render/context.hpp"
 #include "render/jpeg.hpp"
 #include "render/renderer.hpp"
 #include "run/session.hpp"
@@ -155,6 +156,9 @@ int serve(const ServeArgs& args) {
   so.start_paused = true;
   so.open_ended = true;
   so.timeline = ui::cell_commands(timeline);
+  // This thread and the encoder each borrow a core from the solver while they work on a frame.
+  run::CoreLoan loan;
+  so.loan = &loan;
   std::optional<FolderLock> writer;  // outlives the session and its outputs
   ResultsObserver results(
       [out](int cell) { return out + "/results" + (cell > 0 ? "_restart" + std::to_string(cell) : "") + ".h5"; }, false);
@@ -198,9 +202,10 @@ int serve(const ServeArgs& args) {
   // Live frames: no multisampling (a quarter of the fill work; recordings keep it).
   render::RendererOptions ro;
   ro.msaa = 1;
+  render::draw_on_one_thread();
   render::Renderer renderer(ro);
   serve::map_keys();
-  Encoder encoder(*server);
+  Encoder encoder(*server, &loan);
 
   run::Frame latest;
   bool have = false, ended = false;
@@ -357,6 +362,7 @@ int serve(const ServeArgs& args) {
     const bool watched = server->clients() > 0;
     const auto r0 = std::chrono::steady_clock::now();
     if (watched) {
+      const run::CoreLoan::Borrow core(loan);
       // The frame: the cell on the left, the panel on the right (as `rbcx play` lays it out).
       view::ViewOptions o = look;
       // A colour map keeps one scale over the run (since it was chosen, or the cell restarted),

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 
 #include "render/jpeg.hpp"
@@ -51,7 +52,7 @@ std::unique_ptr<serve::Server> open_server(const ServeArgs& a, std::function<std
   return server;
 }
 
-Encoder::Encoder(serve::Server& s) : server_(s), thread_([this] { loop(); }) {}
+Encoder::Encoder(serve::Server& s, run::CoreLoan* loan) : server_(s), loan_(loan), thread_([this] { loop(); }) {}
 
 Encoder::~Encoder() {
   {
@@ -83,6 +84,8 @@ void Encoder::loop() {
       std::swap(img, slot_);
       full_ = false;
     }
+    std::optional<run::CoreLoan::Borrow> core;
+    if (loan_) core.emplace(*loan_);
     auto bytes = std::make_shared<const std::vector<std::uint8_t>>(jpeg.encode(img));
     last_bytes_ = static_cast<long>(bytes->size());
     ++encoded_;

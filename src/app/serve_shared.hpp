@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "render/image.hpp"
+#include "run/core_loan.hpp"
 #include "render/renderer.hpp"
 #include "serve/server.hpp"
 #include "serve/status.hpp"
@@ -52,7 +53,8 @@ std::unique_ptr<serve::Server> open_server(const ServeArgs& a, std::function<std
 // costs a copy into warm pages and no allocation.
 class Encoder {
  public:
-  explicit Encoder(serve::Server& s);
+  // Each frame is encoded on a core borrowed from the solver (`loan`, optional).
+  explicit Encoder(serve::Server& s, run::CoreLoan* loan = nullptr);
   ~Encoder();
   void submit(const render::Image& img);
   long encoded() const { return encoded_; }
@@ -61,6 +63,7 @@ class Encoder {
  private:
   void loop();
   serve::Server& server_;
+  run::CoreLoan* loan_;
   std::mutex m_;
   std::condition_variable cv_;
   render::Image slot_;

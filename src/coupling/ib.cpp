@@ -106,7 +106,7 @@ void spread_planes(const std::vector<SpreadNode>& nodes, const std::vector<int>&
   // The first plane of [lo, hi] on box plane z (beyond hi if none).
   auto first_on = [&](int z, int lo) { return lo + wrap(z - lo, p.nz); };
   // Inside another parallel region (the coupled step's force thread): on this thread alone.
-#pragma omp parallel for schedule(static) if (!omp_in_parallel())
+#pragma omp parallel for schedule(static) num_threads(lat.threads()) if (!omp_in_parallel())
   for (int j = 0; j < span; ++j) {
     const int z = wrap(u0 + j, p.nz);
     const std::size_t plane = lat.index(0, 0, z);
@@ -251,7 +251,7 @@ void interpolate(const lattice::Lattice<T>& lat, const Points& X, Kernel k, Poin
   const lattice::Params& p = lat.params();
   const int n = width(k);
   U.resize(3, X.cols());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(lat.threads())
   for (Eigen::Index i = 0; i < X.cols(); ++i) {
     const Stencil3 s3 = stencil3(k, X, i);
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -283,7 +283,7 @@ bool interpolate_kept_n(const lattice::Lattice<T>& lat, const std::vector<Spread
   const Eigen::Index count = static_cast<Eigen::Index>(nodes.size());
   const std::size_t pitch = lat.row_pitch();
   bool missing = false;
-#pragma omp parallel for schedule(static) reduction(|| : missing)
+#pragma omp parallel for schedule(static) num_threads(lat.threads()) reduction(|| : missing)
   for (Eigen::Index k = 0; k < count; ++k) {
     const SpreadNode& nd = nodes[static_cast<std::size_t>(k)];
     const Stencil3& s3 = nd.s;

@@ -43,6 +43,9 @@ class Lattice {
   std::size_t cells() const { return n_; }
   long steps() const { return steps_; }
   int threads() const { return threads_; }  // of its own parallel sweeps
+  // From the next sweep on, `n` threads (at least 1). Every cell is relaxed alike by whichever
+  // thread, so the bits do not depend on it: a run may lend cores away for a while.
+  void set_threads(int n) { threads_ = n > 1 ? n : 1; }
   // The raw state for checkpoints: the populations in their storage layout (parity and padding
   // included) and the step count. Layout 2 is this one; layout 1, with a ghost cell at each end
   // of every row (checkpoints written before issue 19's change), is converted on restore.

@@ -17,4 +17,11 @@ class GlContext {
 // Throws std::runtime_error if no context can be made.
 std::unique_ptr<GlContext> make_offscreen_context();
 
+// Contexts made after this call rasterise on the thread that draws, with no helper threads
+// (llvmpipe reads LP_NUM_THREADS once, when the process's first context is made: call this
+// before it; a value the user set is kept). A live frame then takes one core, which it borrows
+// from the solver (run/core_loan.hpp), and 16-22% less CPU in all: `rbcx bench render --live`
+// at 1280x720 measured 8.0 against 9.5 ms of CPU per frame, for 1.2 ms more wall time.
+void draw_on_one_thread();
+
 }  // namespace rbcx::render

@@ -4,6 +4,7 @@
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 
+#include <cstdlib>
 #include <stdexcept>
 #include <vector>
 
@@ -40,5 +41,7 @@ class OsMesaContext final : public GlContext {
 }  // namespace
 
 std::unique_ptr<GlContext> make_offscreen_context() { return std::make_unique<OsMesaContext>(); }
+
+void draw_on_one_thread() { setenv("LP_NUM_THREADS", "0", 0); }
 
 }  // namespace rbcx::render

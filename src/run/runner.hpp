@@ -85,6 +85,7 @@ class Runner {
   long end_steps() const { return steps_at(scene_->t_end); }
 
   const sim::Simulation& simulation() const { return *sim_; }
+  void lend_threads(int k) { sim_->lend_threads(k); }  // sim::Simulation::lend_threads
   const scene::Scene& scene() const { return *scene_; }
   // The scene in force, shared with frames that show it (replaced, never changed, on a change).
   std::shared_ptr<const scene::Scene> scene_ptr() const { return scene_; }

@@ -271,6 +271,7 @@ void Session::loop() {
         frames_.publish(std::move(f));
         break;
       }
+      if (opt_.loan) runner_->lend_threads(opt_.loan->lent());
       if (const auto alarm = runner_->step()) {
         if (!opt_.open_ended) throw std::runtime_error(alarm->message());
         // Live: the cell stops with the watchdog's reason and the session waits for a reset

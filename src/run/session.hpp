@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "run/channel.hpp"
+#include "run/core_loan.hpp"
 #include "run/plot_history.hpp"
 #include "run/runner.hpp"
 #include "scene/scene.hpp"
@@ -84,6 +85,9 @@ struct SessionOptions {
   // restarted cell ends for them and begins again.
   std::vector<Observer*> observers;
   std::function<void(const sim::Simulation&)> after_step;  // optional, every step (tests)
+  // Optional: cores lent to the viewer while it draws or encodes a frame (run/core_loan.hpp);
+  // each step runs on the threads it leaves. Must outlive the session.
+  const CoreLoan* loan = nullptr;
 };
 
 class Session {

@@ -1,10 +1,12 @@
 #include "sim/simulation.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 namespace rbcx::sim {
 
 Simulation::Simulation(const RunSetup& s) : model_(compile(s)), state_(initial_state(model_)), work_(model_) {
+  threads_ = visit_lattice([](const auto& l) { return l.threads(); });
   set_schedule(Schedule::measure);
 }
 
@@ -35,7 +37,7 @@ constexpr int trial_slot(long step) { return static_cast<int>((step - trial_warm
 }  // namespace
 
 void Simulation::set_schedule(Schedule s) {
-  can_overlap_ = visit_lattice([](const auto& l) { return l.threads(); }) > 1;
+  can_overlap_ = threads_ > 1;
   schedule_ = s;
   measuring_ = s == Schedule::measure;
   trial_step_ = 0;
@@ -50,7 +52,14 @@ Simulation::Schedule Simulation::next_schedule() const {
 }
 
 void Simulation::step() {
-  const Schedule how = next_schedule();
+  const int n = std::max(1, threads_ - lent_);
+  std::visit(
+      [n](auto& l) {
+        if (l.threads() != n) l.set_threads(n);
+      },
+      state_.fluid);
+  const bool lending = n < threads_;
+  const Schedule how = lending ? Schedule::in_sequence : next_schedule();
   const auto t0 = std::chrono::steady_clock::now();
   switch (how) {
     case Schedule::overlapped: step_overlapped(model_, state_, work_); break;
@@ -59,7 +68,7 @@ void Simulation::step() {
   }
   const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   step_seconds_ += dt;
-  if (schedule_ == Schedule::measure && can_overlap_) {
+  if (schedule_ == Schedule::measure && can_overlap_ && !lending) {
     if (trial_step_ >= trial_warmup) trial_seconds_[trial_slot(trial_step_)] += dt;
     if (++trial_step_ == trial_end) {
       int best = 0;

@@ -54,6 +54,11 @@ class Simulation {
   void set_schedule(Schedule s);
   Schedule next_schedule() const;  // how the next step runs: in_sequence, overlapped or pipelined
   bool overlapped() const { return next_schedule() != Schedule::in_sequence; }  // forces beside the lattice
+  // Threads the next steps leave to other work of the process (the live renderer, issue 17):
+  // they run in sequence on max(1, threads - k) threads, and are no trial of the schedules.
+  // Beside a thread that takes a core for milliseconds, the step's threads would otherwise wait
+  // for each other at every barrier. The bits are the same with any number of threads.
+  void lend_threads(int k) { lent_ = k > 0 ? k : 0; }
   // One lattice step by itself, with the force field, forced rows and kept velocity the last
   // step left: what the fluid costs in a coupled step, for `rbcx bench step`. The cell does not
   // move, so the run is no longer one of the scene's after this.
@@ -107,6 +112,8 @@ class Simulation {
   State state_;
   Workspace work_;
   bool can_overlap_ = false;  // two or more threads
+  int threads_ = 1;           // the lattice's own
+  int lent_ = 0;              // of them, lent away (lend_threads)
   Schedule schedule_ = Schedule::measure;
   bool measuring_ = false;    // schedule_ was measure: a retune measures again
   long trial_step_ = 0;       // steps since the measurement began

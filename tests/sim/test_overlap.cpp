@@ -118,3 +118,39 @@ TEST(Overlap, TheMeasuredScheduleTriesAllThreeAndKeepsOne) {
   EXPECT_TRUE(measured.save().populations == in_sequence.save().populations);
 }
 
+
+// Threads lent away (live viewers borrow cores, run/core_loan.hpp) change how many threads a step
+// runs on and nothing else: a run that lends one or more now and then is the same bit for bit
+// as one that never does. A lent step is no trial of the schedules: the trial counts only steps
+// on every thread.
+TEST(Overlap, LentThreadsLeaveTheStepsAsTheyWereAndPauseTheTrial) {
+  using Schedule = sim::Simulation::Schedule;
+  const sim::RunSetup s = setup(3);
+  sim::Simulation lending(s), never(s);
+  never.set_schedule(Schedule::in_sequence);
+  const auto threads = [](const sim::Simulation& m) { return m.visit_lattice([](const auto& l) { return l.threads(); }); };
+  for (int k = 0; k < 60; ++k) {
+    const int lend = k % 3 == 1 ? 1 : k % 5 == 0 ? 5 : 0;  // 5: more than the run has (it keeps one)
+    lending.lend_threads(lend);
+    lending.step();
+    never.step();
+    EXPECT_EQ(threads(lending), lend == 0 ? 3 : lend == 1 ? 2 : 1) << "step " << k;
+  }
+  EXPECT_TRUE((lending.positions().array() == never.positions().array()).all());
+  EXPECT_TRUE((lending.velocities().array() == never.velocities().array()).all());
+  EXPECT_TRUE(lending.save().populations == never.save().populations);
+  EXPECT_GT((lending.positions() - sim::Simulation(s).positions()).lpNorm<Eigen::Infinity>(), 1e-6);
+
+  // The trial (16 warm-up steps, then 96 measured) counts the unlent steps only.
+  sim::Simulation measured(s);
+  measured.lend_threads(1);
+  for (int k = 0; k < 200; ++k) measured.step();
+  measured.lend_threads(0);
+  int tried_overlapped = 0;
+  for (int k = 0; k < 112; ++k) {
+    tried_overlapped += measured.next_schedule() != Schedule::in_sequence;
+    measured.step();
+  }
+  EXPECT_EQ(tried_overlapped, 64);  // the whole trial came after the lent steps
+  EXPECT_NE(measured.next_schedule(), Schedule::measure);
+}
