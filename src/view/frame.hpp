@@ -20,6 +20,10 @@ struct Mesh3 {
   std::vector<unsigned> index;  // three per triangle
   bool wireframe = false;
   bool see_through = false;  // also drawn faintly where hidden (the marker behind the cell)
+  // A closed surface whose triangles run counter-clockwise seen from outside (the membrane:
+  // its signed volume is positive). From an eye outside it, every back face lies behind a front
+  // face, so the renderer need not fill them.
+  bool closed = false;
   Rgba wire_colour{0.1f, 0.1f, 0.12f, 1};
 };
 

@@ -84,6 +84,7 @@ Mesh3 membrane(const Snapshot& s, const ViewOptions& o, Legend& legend) {
   for (const auto& t : s.triangles)
     for (int k : t) m.index.push_back(static_cast<unsigned>(k));
   m.wireframe = o.wireframe;
+  m.closed = true;
   return m;
 }
 
