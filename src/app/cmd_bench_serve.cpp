@@ -27,7 +27,9 @@ const char* serve_bench_usage =
     "per frame, the latency from a G-slider press to the first frame that shows it (median of 8),\n"
     "and the solver's steps/s with and without a viewer (S seconds each, twice, alternately;\n"
     "default 10) with their ratio; then the same with a remote viewer (`remote_viewer`: frames taken\n"
-    "off the socket in a blank page, not decoded or drawn here, as a browser on another machine).\n"
+    "off the socket in a blank page, not decoded or drawn here, as a browser on another machine),\n"
+    "and with a socket in the benchmark's own node process once chromium has closed\n"
+    "(`socket_viewer`, with `client_cpu`: that process's CPU, as a fraction of one core).\n"
     "--fps N goes to `rbcx serve` (its live frame cap, default 30).\n"
     "Goals (issue 17): >= 20 fps, < 150 ms, ratio > 0.85.\n";
 }  // namespace
@@ -58,7 +60,8 @@ int bench_serve_cmd(int argc, char** argv) {
                  RBCX_SOURCE_DIR);
     return 1;
   }
-  std::vector<std::string> cmd = {"node", script.string(), fs::read_symlink("/proc/self/exe").string(), scene, seconds};
+  // Node 20 has its WebSocket (the socket viewer's) behind a flag.
+  std::vector<std::string> cmd = {"node", "--experimental-websocket", "--disable-warning=ExperimentalWarning", script.string(), fs::read_symlink("/proc/self/exe").string(), scene, seconds};
   cmd.insert(cmd.end(), serve_args.begin(), serve_args.end());
   std::vector<char*> av;
   for (std::string& c : cmd) av.push_back(c.data());

@@ -408,6 +408,7 @@ int serve(const ServeArgs& args) {
       status.effects.clear();
       for (const sim::EffectInfo& e : sim::effect_table) status.effects.push_back({e.name, sim::has(sc.effects, e.effect)});
       status.stages = latest.stages;
+      status.schedule = latest.schedule;
       status.measured_steps_per_second = latest.measured_steps_per_second;
       status.model_seconds_per_tstar = latest.model_seconds_per_tstar;
       view_status(status, pv.view, pv.colour, look.orbit, args, last_actions.window, last_actions.widgets, rendered, encoder,

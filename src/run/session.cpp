@@ -176,6 +176,7 @@ Frame Session::make_frame(long index) {
   f.paused = paused_;
   f.speed = speed_;
   for (const sim::Stage& st : sim.stages()) f.stages.push_back(st.name);
+  f.schedule = sim::Simulation::name(sim.kept_schedule());
   return f;
 }
 

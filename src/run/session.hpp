@@ -62,6 +62,7 @@ struct Frame {
   bool paused = false;            // the solver waits (a frame is still published after a change)
   double speed = 0;               // t* per wall second the solver is held to (0: no limit)
   std::vector<std::string> stages;  // the step's stages in force, by name (sim/pipeline.hpp)
+  std::string schedule;  // how the steps run: "measuring" (the trial), "in_sequence", "overlapped" or "pipelined"
 };
 
 

@@ -80,6 +80,7 @@ std::string to_json(const LiveStatus& s) {
   field("speed", num(s.speed));
   field("effects", joined(s.effects, '{', '}', [&](const auto& e) { return json_string(e.first) + ':' + b(e.second); }));
   field("stages", joined(s.stages, '[', ']', [](const std::string& n) { return json_string(n); }));
+  field("schedule", json_string(s.schedule));
   field("regime", json_string(s.regime));
   field("notice", json_string(s.notice));
   field("error", json_string(s.error));

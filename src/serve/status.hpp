@@ -23,6 +23,7 @@ struct LiveStatus {
   std::string kernel, regime, notice, error, results;
   std::vector<std::pair<std::string, bool>> effects;
   std::vector<std::string> stages;
+  std::string schedule;  // sim::Simulation::kept_schedule, by name
   double measured_steps_per_second = 0, model_seconds_per_tstar = 0;
   // The viewer.
   std::string view, colour;

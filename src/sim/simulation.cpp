@@ -28,12 +28,17 @@ StepTimes Simulation::times() const {
 }
 
 namespace {
-// The measurement of Schedule::measure: warm-up steps, then batches taking the three in turn.
-constexpr long trial_warmup = 16, trial_batch = 8, trial_end = trial_warmup + 12 * trial_batch;
+// The measurement of Schedule::measure: warm-up steps, then batches taking the three in turn,
+// trial_rounds batches of each. A schedule's time is the median of its batches: on a shared
+// machine one batch in a few is held up (a live viewer's frame, another process), and a sum over
+// them let one such batch decide.
+constexpr long trial_warmup = 16, trial_batch = 8, trial_end = trial_warmup + 3 * Simulation::trial_rounds * trial_batch;
 constexpr Simulation::Schedule trial_order[3] = {Simulation::Schedule::in_sequence, Simulation::Schedule::overlapped,
                                                  Simulation::Schedule::pipelined};
 // Which of trial_order a measured step (past the warm-up) belongs to.
 constexpr int trial_slot(long step) { return static_cast<int>((step - trial_warmup) / trial_batch % 3); }
+// Which of that schedule's batches.
+constexpr int trial_round(long step) { return static_cast<int>((step - trial_warmup) / trial_batch / 3); }
 }  // namespace
 
 void Simulation::set_schedule(Schedule s) {
@@ -41,7 +46,7 @@ void Simulation::set_schedule(Schedule s) {
   schedule_ = s;
   measuring_ = s == Schedule::measure;
   trial_step_ = 0;
-  for (double& t : trial_seconds_) t = 0.0;
+  for (auto& batches : trial_seconds_) batches.fill(0.0);
 }
 
 Simulation::Schedule Simulation::next_schedule() const {
@@ -69,11 +74,17 @@ void Simulation::step() {
   const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   step_seconds_ += dt;
   if (schedule_ == Schedule::measure && can_overlap_ && !lending) {
-    if (trial_step_ >= trial_warmup) trial_seconds_[trial_slot(trial_step_)] += dt;
+    if (trial_step_ >= trial_warmup) trial_seconds_[trial_slot(trial_step_)][trial_round(trial_step_)] += dt;
     if (++trial_step_ == trial_end) {
+      double median[3];
+      for (int k = 0; k < 3; ++k) {
+        auto b = trial_seconds_[k];
+        std::nth_element(b.begin(), b.begin() + Simulation::trial_rounds / 2, b.end());
+        median[k] = b[Simulation::trial_rounds / 2];
+      }
       int best = 0;
       for (int k = 1; k < 3; ++k)
-        if (trial_seconds_[k] < trial_seconds_[best]) best = k;
+        if (median[k] < median[best]) best = k;
       schedule_ = trial_order[best];
     }
   }

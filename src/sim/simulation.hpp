@@ -3,6 +3,7 @@
 // (where it is, sim/state.hpp) and the step's Workspace (sim/step.hpp, which says how a step
 // goes), with the choice of schedule for the step. The run loop, the session, the benchmarks
 // and the tests drive this; the step itself is the free functions of sim/step.hpp.
+#include <array>
 #include <stdexcept>
 #include <vector>
 
@@ -48,11 +49,19 @@ class Simulation {
   // (overlapped); or the whole coupled chain, forced rows and interpolation included, on one
   // thread beside the others' unforced rows (pipelined). The last two need two or more
   // threads. All three give the same bits; which is fastest depends on the machine, the thread
-  // count and how heavy the forces are (issue 19), so by default (measure) steps 16 to 111
-  // after the setup or a retune take the three in turn in batches of 8 and the fastest is kept.
+  // count and how heavy the forces are (issue 19), so by default (measure) steps 16 to 135
+  // after the setup or a retune take the three in turn in batches of 8, five batches each, and
+  // the one with the fastest median batch is kept.
   enum class Schedule { measure, overlapped, in_sequence, pipelined };
+  static constexpr int trial_rounds = 5;  // batches of each schedule in the trial
   void set_schedule(Schedule s);
   Schedule next_schedule() const;  // how the next step runs: in_sequence, overlapped or pipelined
+  // The schedule the steps keep: measure while the trial runs (with one thread, in_sequence).
+  Schedule kept_schedule() const { return can_overlap_ ? schedule_ : Schedule::in_sequence; }
+  static const char* name(Schedule s) {
+    return s == Schedule::measure ? "measuring" : s == Schedule::overlapped ? "overlapped"
+           : s == Schedule::pipelined ? "pipelined" : "in_sequence";
+  }
   bool overlapped() const { return next_schedule() != Schedule::in_sequence; }  // forces beside the lattice
   // Threads the next steps leave to other work of the process (the live renderer, issue 17):
   // they run in sequence on max(1, threads - k) threads, and are no trial of the schedules.
@@ -117,7 +126,7 @@ class Simulation {
   Schedule schedule_ = Schedule::measure;
   bool measuring_ = false;    // schedule_ was measure: a retune measures again
   long trial_step_ = 0;       // steps since the measurement began
-  double trial_seconds_[3] = {0, 0, 0};  // in sequence, overlapped, pipelined
+  std::array<std::array<double, trial_rounds>, 3> trial_seconds_{};  // in sequence, overlapped, pipelined
   double step_seconds_ = 0;  // wall clock of whole steps
 };
 

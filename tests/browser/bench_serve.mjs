@@ -11,6 +11,11 @@
 //                  for rendering, encoding and sending (a browser on a laptop over an SSH tunnel,
 //                  the intended use); its frames per second and steps per second, alternated
 //                  with the same no-viewer rate.
+//   socket_viewer  the same once chromium has closed, with the socket in this node process
+//                  (node's WebSocket; frames counted, nothing decoded): a blank chromium page
+//                  on the same 2 cores still spends CPU time on every frame it receives, which a
+//                  browser elsewhere would not; client_cpu is what this process took, as a
+//                  fraction of one core, while it watched.
 // usage: node bench_serve.mjs RBCX SCENE SECONDS [serve options...]
 import { chromium } from "playwright-core";
 import { spawn } from "node:child_process";
@@ -122,6 +127,29 @@ for (let round = 0; round < 2; ++round) {
   remoteWithout.push(await rate());
 }
 await browser.close();
+
+// The socket viewer, in this process.
+const openSocket = async () => {
+  const ws = new WebSocket(`${base.replace("http", "ws")}ws?token=${encodeURIComponent(token)}`);
+  ws.binaryType = "arraybuffer";
+  ws.got = 0;
+  ws.onmessage = () => { ws.got++; };
+  await new Promise((resolve, reject) => { ws.onopen = resolve; ws.onerror = reject; });
+  await sleep(1000);
+  return ws;
+};
+const sock = [], sockWithout = [], sockFps = [], sockCpu = [];
+for (let round = 0; round < 2; ++round) {
+  const ws = await openSocket();
+  const g0 = ws.got, t = Date.now(), c0 = process.cpuUsage();
+  sock.push(await rate());
+  const c = process.cpuUsage(c0), dt = (Date.now() - t) / 1000;
+  sockFps.push((ws.got - g0) / dt);
+  sockCpu.push((c.user + c.system) / 1e6 / dt);
+  ws.close();
+  await sleep(500);
+  sockWithout.push(await rate());
+}
 srv.kill("SIGTERM");
 const median = (v) => { const x = [...v].sort((a, b) => a - b); return x.length ? x[Math.floor(x.length / 2)] : null; };
 const mean = (v) => v.reduce((a, b) => a + b, 0) / v.length;
@@ -133,5 +161,7 @@ console.log(JSON.stringify({
                       ratio: mean(withViewer) / mean(without) },
   remote_viewer: { fps: remoteFps, steps_per_second: remote, without_viewer: remoteWithout,
                    ratio: mean(remote) / mean(remoteWithout) },
+  socket_viewer: { fps: sockFps, steps_per_second: sock, without_viewer: sockWithout,
+                   ratio: mean(sock) / mean(sockWithout), client_cpu: sockCpu },
   solver_steps_during_fps: s1.steps - s0.steps,
 }));

@@ -73,10 +73,12 @@ TEST(Status, JsonEscapesTextAndWritesNonFiniteAsNull) {
   s.notice = "refused: G = \"9\"";
   s.t_star = NAN;
   s.stages = {"spread", "move"};
+  s.schedule = "pipelined";
   s.effects = {{"shear", true}};
   const std::string j = to_json(s);
   EXPECT_NE(j.find("\"t_star\":null"), std::string::npos) << j;
   EXPECT_NE(j.find("\"notice\":\"refused: G = \\\"9\\\"\""), std::string::npos) << j;
   EXPECT_NE(j.find("\"stages\":[\"spread\",\"move\"]"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"schedule\":\"pipelined\""), std::string::npos) << j;
   EXPECT_NE(j.find("\"effects\":{\"shear\":true}"), std::string::npos) << j;
 }

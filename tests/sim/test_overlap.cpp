@@ -100,15 +100,15 @@ TEST(Overlap, TheMeasuredScheduleTriesAllThreeAndKeepsOne) {
   sim::Simulation measured(s), in_sequence(s);
   in_sequence.set_schedule(Schedule::in_sequence);
   int tried[3] = {0, 0, 0};
-  for (int k = 0; k < 130; ++k) {
-    if (k < 112) ++tried[static_cast<int>(measured.next_schedule() == Schedule::overlapped) +
+  for (int k = 0; k < 150; ++k) {
+    if (k < 136) ++tried[static_cast<int>(measured.next_schedule() == Schedule::overlapped) +
                        2 * static_cast<int>(measured.next_schedule() == Schedule::pipelined)];
     measured.step();
     in_sequence.step();
   }
-  EXPECT_EQ(tried[0], 16 + 32);  // the warm-up, then four batches of eight of each of the 96 measured steps
-  EXPECT_EQ(tried[1], 32);
-  EXPECT_EQ(tried[2], 32);
+  EXPECT_EQ(tried[0], 16 + 40);  // the warm-up, then five batches of eight of each of the 120 measured steps
+  EXPECT_EQ(tried[1], 40);
+  EXPECT_EQ(tried[2], 40);
   const Schedule kept = measured.next_schedule();
   EXPECT_NE(kept, Schedule::measure);
   measured.step();
@@ -141,16 +141,16 @@ TEST(Overlap, LentThreadsLeaveTheStepsAsTheyWereAndPauseTheTrial) {
   EXPECT_TRUE(lending.save().populations == never.save().populations);
   EXPECT_GT((lending.positions() - sim::Simulation(s).positions()).lpNorm<Eigen::Infinity>(), 1e-6);
 
-  // The trial (16 warm-up steps, then 96 measured) counts the unlent steps only.
+  // The trial (16 warm-up steps, then 120 measured) counts the unlent steps only.
   sim::Simulation measured(s);
   measured.lend_threads(1);
   for (int k = 0; k < 200; ++k) measured.step();
   measured.lend_threads(0);
   int tried_overlapped = 0;
-  for (int k = 0; k < 112; ++k) {
+  for (int k = 0; k < 136; ++k) {
     tried_overlapped += measured.next_schedule() != Schedule::in_sequence;
     measured.step();
   }
-  EXPECT_EQ(tried_overlapped, 64);  // the whole trial came after the lent steps
+  EXPECT_EQ(tried_overlapped, 80);  // the whole trial came after the lent steps
   EXPECT_NE(measured.next_schedule(), Schedule::measure);
 }
