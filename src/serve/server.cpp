@@ -13,6 +13,20 @@ namespace rbcx::serve {
 namespace {
 
 const char* const write_timeout_ms = "5000";
+const int keep_alive_s = 5;
+
+// 200 with the body, uncached (as mg_send_http_ok), saying how long the connection stays open.
+void send_ok(mg_connection* c, const char* type, const std::string& body) {
+  mg_response_header_start(c, 200);
+  mg_response_header_add(c, "Content-Type", type, -1);
+  mg_response_header_add(c, "Content-Length", std::to_string(body.size()).c_str(), -1);
+  mg_response_header_add(c, "Cache-Control", "no-cache, no-store, must-revalidate, private, max-age=0", -1);
+  mg_response_header_add(c, "Expires", "0", -1);
+  mg_response_header_add(c, "Pragma", "no-cache", -1);
+  mg_response_header_add(c, "Keep-Alive", ("timeout=" + std::to_string(keep_alive_s)).c_str(), -1);
+  mg_response_header_send(c);
+  mg_write(c, body.data(), body.size());
+}
 
 extern "C" int begin_request_cb(mg_connection* c) {
   return static_cast<Server*>(mg_get_request_info(c)->user_data)->on_request(c);
@@ -69,8 +83,14 @@ Server::Server(ServerOptions o, std::function<std::string()> status) : opt_(std:
   // Each open WebSocket holds one of civetweb's worker threads: room for several viewers. A write
   // to a viewer that stopped reading gives up after request_timeout_ms (civetweb's default is
   // 30 s), which bounds how long stopping the server waits for such a viewer's sender.
+  // An idle kept-alive connection is closed after keep_alive_s, which every answer states
+  // ("Keep-Alive: timeout="): a client that does not know it (node's fetch assumes 4 s, against
+  // civetweb's default of 0.5 s) sent its next /status down a connection the server had just
+  // closed, and got "other side closed".
+  const std::string keep_alive_ms = std::to_string(1000 * keep_alive_s);
   const char* options[] = {"listening_ports", ports.c_str(), "num_threads", "24", "enable_keep_alive", "yes",
-                           "websocket_timeout_ms", "3600000", "request_timeout_ms", write_timeout_ms, nullptr};
+                           "keep_alive_timeout_ms", keep_alive_ms.c_str(), "websocket_timeout_ms", "3600000",
+                           "request_timeout_ms", write_timeout_ms, nullptr};
   ctx_ = mg_start(&cb, this, options);
   if (!ctx_) {
     mg_exit_library();
@@ -112,14 +132,11 @@ int Server::on_request(mg_connection* c) {
   }
   if (uri == "/ws") return 0;  // on to the WebSocket handlers
   if (uri == "/" || uri == "/index.html") {
-    mg_send_http_ok(c, "text/html; charset=utf-8", static_cast<long long>(opt_.page.size()));
-    mg_write(c, opt_.page.data(), opt_.page.size());
+    send_ok(c, "text/html; charset=utf-8", opt_.page);
     return 200;
   }
   if (uri == "/status") {
-    const std::string json = status_();
-    mg_send_http_ok(c, "application/json", static_cast<long long>(json.size()));
-    mg_write(c, json.data(), json.size());
+    send_ok(c, "application/json", status_());
     return 200;
   }
   mg_send_http_error(c, 404, "%s", "404: this server has /, /status and /ws\n");

@@ -91,3 +91,32 @@ TEST(Server, AStalledViewerHoldsUpNoOtherAndTheServerStillStops) {
   RecordProperty("stop_seconds", std::to_string(stop_s));
   close(stalled);
 }
+
+// A script that polls /status every second or two over one kept-alive connection (node's fetch
+// does) must find it still open: the server keeps an idle connection 5 s and says so in every
+// answer, where civetweb's default closed it after 0.5 s and the next request met a closed socket.
+TEST(Server, AKeptAliveConnectionOutlastsAPollersPauseAndSaysHowLong) {
+  serve::ServerOptions o;
+  o.port = 0;
+  o.token = "0123456789abcdef0123456789abcdef";
+  o.page = "<html></html>";
+  serve::Server server(o, [] { return std::string("{\"steps\":7}"); });
+  char err[256] = {};
+  mg_connection* c = mg_connect_client("127.0.0.1", server.port(), 0, err, sizeof err);
+  ASSERT_NE(c, nullptr) << err;
+  for (int k = 0; k < 2; ++k) {
+    if (k == 1) std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    mg_printf(c, "GET /status?token=%s HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: keep-alive\r\n\r\n", o.token.c_str());
+    ASSERT_GE(mg_get_response(c, err, sizeof err, 5000), 0) << "request " << k << ": " << err;
+    const mg_response_info* ri = mg_get_response_info(c);
+    EXPECT_EQ(ri->status_code, 200);
+    std::string keep_alive;
+    for (int h = 0; h < ri->num_headers; ++h)
+      if (std::string(ri->http_headers[h].name) == "Keep-Alive") keep_alive = ri->http_headers[h].value;
+    EXPECT_EQ(keep_alive, "timeout=5");
+    std::string body(static_cast<std::size_t>(ri->content_length), '\0');
+    ASSERT_EQ(mg_read(c, body.data(), body.size()), static_cast<int>(body.size()));
+    EXPECT_EQ(body, "{\"steps\":7}");
+  }
+  mg_close_connection(c);
+}
