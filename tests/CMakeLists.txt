@@ -119,7 +119,8 @@ rbcx_test(test_render_fast fast
 # The run loop and the solver thread link no GL (rbcx_run alone).
 set(RBCX_TEST_LIBS rbcx_run)
 rbcx_test(test_run_fast fast
-  run/test_runner.cpp)
+  run/test_runner.cpp
+  run/test_session_loan.cpp)
 rbcx_test(test_run_threads threads
   run/test_channel.cpp
   run/test_session.cpp
