@@ -210,7 +210,9 @@ void Renderer::draw_scene(const view::Panel& p, int frame_h, bool clear_depth) {
     const bool opaque = std::all_of(m.colour.begin(), m.colour.end(), [](const view::Rgba& c) { return c.a >= 1.0f; });
     if (opaque) glDisable(GL_BLEND);
     // A closed surface seen from outside its bounding sphere: its back faces are not filled
-    // (llvmpipe shades every face it is given; the same pixels for 17% less CPU in a live frame).
+    // (llvmpipe shades every face it is given: 15% less CPU in a live frame). The membrane looks
+    // the same; only lines that meet its surface may differ by a pixel (their depth test against
+    // the polygon-offset fill, whose slope term differs between a front and a back face).
     const bool cull = m.closed && outside(m, cam.eye);
     if (cull) glEnable(GL_CULL_FACE);
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(m.index.size()), GL_UNSIGNED_INT, nullptr);
